@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+find_package(Qhull REQUIRED)  # baseline for the hull benchmark only
+
+file(GLOB igmp_micro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
+add_executable(igmp_micro_benchmarks ${igmp_micro_sources})
+target_link_libraries(igmp_micro_benchmarks PRIVATE igmp::fcl igmp_warnings benchmark::benchmark
+                                                    benchmark::benchmark_main Qhull::qhull_r)

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The test suite: install what is missing, build (RelWithDebInfo) and run ctest, then build and run
+# the tests again with AddressSanitizer + UndefinedBehaviorSanitizer.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+igmp_install_packages
+cd "$IGMP_ROOT"
+
+echo "== build + test (RelWithDebInfo)"
+cmake -S . -B build/test -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build build/test -j"$JOBS"
+ctest --test-dir build/test --output-on-failure -j"$JOBS"
+
+echo "== build + test (ASan + UBSan)"
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIGMP_SANITIZE=address,undefined \
+  -DIGMP_BUILD_BENCHMARKS=OFF -DIGMP_BUILD_EXAMPLES=OFF >/dev/null
+cmake --build build/asan -j"$JOBS"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/asan --output-on-failure -j"$JOBS" -E install_and_consume
+echo "== all tests passed"

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+find_package(Qhull REQUIRED)  # test oracle only (DESIGN.md §Conventions 8); never used by the headers
+include(GoogleTest)
+
+# One test executable per layer: few executables (link time on a 2-core machine), and a broken
+# layer does not stop the others from building. Every tests/<layer>/*.cpp joins its layer's binary.
+set(igmp_test_layers core kinematics collision grasp sampling planning)
+foreach(layer ${igmp_test_layers})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(NOT layer_sources)
+    continue()
+  endif()
+  set(target igmp_tests_${layer})
+  add_executable(${target} ${layer_sources})
+  target_link_libraries(${target} PRIVATE igmp::fcl igmp_warnings GTest::gtest GTest::gtest_main
+                                          Qhull::qhull_r)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE IGMP_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+# An installed igmp must be usable from a separate project through find_package(igmp).
+add_test(NAME install_and_consume
+         COMMAND ${CMAKE_COMMAND} -DIGMP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DIGMP_BINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)

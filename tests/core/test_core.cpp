@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "igmp/core/error.hpp"
+#include "igmp/core/random.hpp"
+#include "igmp/core/status.hpp"
+#include "igmp/core/stop_condition.hpp"
+#include "igmp/core/timer.hpp"
+#include "igmp/core/types.hpp"
+
+namespace {
+
+TEST(Random, SameSeedSameStream) {
+  igmp::Rng a(42), b(42);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(igmp::uniform01(a), igmp::uniform01(b));
+}
+
+TEST(Random, Uniform01MeanAndRange) {
+  igmp::Rng rng(7);
+  double sum = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double u = igmp::uniform01(rng);
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    sum += u;
+  }
+  EXPECT_NEAR(sum / n, 0.5, 0.005);  // 5 sigma of the mean is ~0.0032
+}
+
+TEST(Random, UniformIndexCoversAllValuesEvenly) {
+  igmp::Rng rng(3);
+  std::array<int, 7> counts{};
+  for (int i = 0; i < 70000; ++i) ++counts[igmp::uniform_index(rng, 7)];
+  for (int c : counts) EXPECT_NEAR(c, 10000, 500);
+}
+
+TEST(Random, UnitVectorsAndQuaternionsAreUnitAndUnbiased) {
+  igmp::Rng rng(11);
+  Eigen::Vector3d mean_dir = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean_rotated_x = Eigen::Vector3d::Zero();
+  const int n = 50000;
+  for (int i = 0; i < n; ++i) {
+    const auto v = igmp::random_unit_vector(rng);
+    ASSERT_NEAR(v.norm(), 1.0, 1e-12);
+    mean_dir += v;
+    const auto q = igmp::random_unit_quaternion(rng);
+    ASSERT_NEAR(q.norm(), 1.0, 1e-12);
+    mean_rotated_x += q * Eigen::Vector3d::UnitX();
+  }
+  EXPECT_LT((mean_dir / n).norm(), 0.02);
+  EXPECT_LT((mean_rotated_x / n).norm(), 0.02);
+}
+
+TEST(Random, UniformInBoxStaysInside) {
+  igmp::Rng rng(5);
+  const Eigen::Vector3d lo(-1, 2, 0), hi(1, 3, 0.5);
+  for (int i = 0; i < 1000; ++i) {
+    const Eigen::Vector3d p = igmp::uniform_in_box(rng, lo, hi);
+    EXPECT_TRUE((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all());
+  }
+}
+
+TEST(Validation, NamesTheArgument) {
+  Eigen::Vector3d bad(1, std::nan(""), 0);
+  try {
+    igmp::require_finite(bad, "object.position");
+    FAIL() << "no exception";
+  } catch (const igmp::InvalidArgumentError& e) {
+    EXPECT_EQ(e.argument(), "object.position");
+    EXPECT_NE(std::string(e.what()).find("object.position"), std::string::npos);
+  }
+  Eigen::Isometry3d skew = Eigen::Isometry3d::Identity();
+  skew.linear()(0, 1) = 0.3;
+  EXPECT_THROW(igmp::require_valid_pose(skew, "world_T_object"), igmp::InvalidArgumentError);
+  Eigen::Isometry3d mirror = Eigen::Isometry3d::Identity();
+  mirror.linear()(2, 2) = -1;
+  EXPECT_THROW(igmp::require_valid_pose(mirror, "world_T_object"), igmp::InvalidArgumentError);
+  EXPECT_NO_THROW(igmp::require_valid_pose(
+      Eigen::Isometry3d(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY())), "p"));
+  EXPECT_THROW(igmp::require_positive(0.0, "voxel_size"), igmp::InvalidArgumentError);
+  EXPECT_THROW(igmp::require_size(Eigen::VectorXd(3), 7, "start"), igmp::InvalidArgumentError);
+}
+
+TEST(StopCondition, IterationLimitAndComposition) {
+  const auto c = igmp::StopCondition::iteration_limit(10);
+  EXPECT_EQ(c.check(9), igmp::StopReason::kNone);
+  EXPECT_EQ(c.check(10), igmp::StopReason::kIterationLimit);
+  std::atomic<bool> cancel{false};
+  const auto both = c || igmp::StopCondition::cancel_flag(cancel);
+  EXPECT_FALSE(both.should_stop(0));
+  cancel = true;
+  EXPECT_EQ(both.check(0), igmp::StopReason::kCancelled);
+  EXPECT_FALSE(igmp::StopCondition().should_stop(1000000));
+  EXPECT_THROW(igmp::StopCondition::time_limit(0.0), igmp::InvalidArgumentError);
+  EXPECT_THROW(igmp::StopCondition::time_limit(-1.0), igmp::InvalidArgumentError);
+  EXPECT_THROW(igmp::StopCondition::iteration_limit(0), igmp::InvalidArgumentError);
+}
+
+TEST(StopCondition, TimeLimitFiresAfterTheDeadlineOnly) {
+  const auto long_limit = igmp::StopCondition::time_limit(3600.0);
+  EXPECT_EQ(long_limit.check(0), igmp::StopReason::kNone);
+  const auto short_limit = igmp::StopCondition::time_limit(1e-6);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  EXPECT_EQ(short_limit.check(0), igmp::StopReason::kTimeLimit);
+  // The composition keeps the earlier deadline.
+  EXPECT_EQ((long_limit || short_limit).check(0), igmp::StopReason::kTimeLimit);
+}
+
+TEST(PhaseTimers, AccumulatesPerPhase) {
+  igmp::PhaseTimers timers;
+  timers.add(igmp::Phase::kCollision, 0.5);
+  timers.add(igmp::Phase::kCollision, 0.25);
+  timers.add(igmp::Phase::kIk, 0.1);
+  {
+    auto scope = timers.scope(igmp::Phase::kIcr);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_DOUBLE_EQ(timers.seconds(igmp::Phase::kCollision), 0.75);
+  EXPECT_GT(timers.seconds(igmp::Phase::kIcr), 0.0);
+  EXPECT_NEAR(timers.measured_seconds(), 0.85 + timers.seconds(igmp::Phase::kIcr), 1e-12);
+  EXPECT_EQ(igmp::to_string(igmp::Phase::kReachability), "reachability");
+  EXPECT_EQ(igmp::to_string(igmp::Status::kNoReachableGrasp), "no_reachable_grasp");
+}
+
+}  // namespace
