@@ -1,0 +1,166 @@
+// Tests of geometry/shapes.hpp: tessellations are closed, outward oriented, inscribed in their
+// primitive (every vertex on the analytic surface) and converge to the analytic volume.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "igmp/geometry/shapes.hpp"
+
+namespace {
+
+using igmp::Shape;
+using igmp::TriangleMesh;
+
+// Every directed edge must occur once and its reverse once: the mesh is closed, and neighbouring
+// triangles agree on orientation.
+void expect_closed_and_consistent(const TriangleMesh& mesh) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_LT(t[k], mesh.vertices.size());
+      ++directed[{t[k], t[(k + 1) % 3]}];
+    }
+    // No degenerate triangles.
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                  .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    EXPECT_GT(n.norm(), 1e-12);
+  }
+  for (const auto& [edge, count] : directed) {
+    EXPECT_EQ(count, 1) << "edge " << edge.first << "-" << edge.second << " repeated";
+    const auto reverse = directed.find({edge.second, edge.first});
+    EXPECT_TRUE(reverse != directed.end())
+        << "edge " << edge.first << "-" << edge.second << " has no opposite (mesh not closed)";
+  }
+}
+
+// Outward orientation: each face normal points away from the (convex) shape's centre.
+void expect_outward(const TriangleMesh& mesh) {
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d c = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3;
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                  .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    EXPECT_GT(n.dot(c), 0.0);
+  }
+}
+
+TEST(Shapes, BoxTessellationIsExact) {
+  const igmp::Box box{Eigen::Vector3d(0.1, 0.2, 0.3)};
+  for (int n : {1, 2, 5}) {
+    igmp::TessellationSettings s;
+    s.box_subdivisions = n;
+    const TriangleMesh mesh = igmp::tessellate(box, s);
+    EXPECT_EQ(mesh.triangles.size(), static_cast<std::size_t>(12 * n * n));
+    // Surface lattice points: all (n+1)^3 minus the interior (n-1)^3.
+    EXPECT_EQ(mesh.vertices.size(),
+              static_cast<std::size_t>((n + 1) * (n + 1) * (n + 1) - (n - 1) * (n - 1) * (n - 1)));
+    expect_closed_and_consistent(mesh);
+    expect_outward(mesh);
+    EXPECT_NEAR(igmp::mesh_volume(mesh), 8 * 0.1 * 0.2 * 0.3, 1e-12);
+    for (const auto& v : mesh.vertices) {
+      const Eigen::Vector3d r = v.cwiseAbs().cwiseQuotient(box.half_extents);
+      EXPECT_NEAR(r.maxCoeff(), 1.0, 1e-12);  // on the surface
+    }
+  }
+}
+
+TEST(Shapes, CylinderTessellation) {
+  const igmp::Cylinder cyl{0.05, 0.1};
+  const TriangleMesh mesh = igmp::tessellate(cyl);
+  expect_closed_and_consistent(mesh);
+  expect_outward(mesh);
+  for (const auto& v : mesh.vertices) {
+    const double radial = v.head<2>().norm();
+    const bool on_side = std::abs(radial - 0.05) < 1e-12 && std::abs(v.z()) <= 0.1 + 1e-12;
+    const bool on_cap = std::abs(std::abs(v.z()) - 0.1) < 1e-12 && radial <= 0.05 + 1e-12;
+    EXPECT_TRUE(on_side || on_cap) << v.transpose();
+  }
+  // A regular 32-gon has area (n/2) sin(2 pi / n) r^2: the inscribed prism volume, by hand.
+  const double n = 32, pi = std::acos(-1.0);
+  const double prism = n / 2 * std::sin(2 * pi / n) * 0.05 * 0.05 * 0.2;
+  EXPECT_NEAR(igmp::mesh_volume(mesh), prism, 1e-12);
+  EXPECT_LT(igmp::mesh_volume(mesh), igmp::shape_volume(cyl));
+  EXPECT_GT(igmp::mesh_volume(mesh), 0.99 * igmp::shape_volume(cyl));
+}
+
+TEST(Shapes, CapsuleAndSphereTessellation) {
+  for (const igmp::ShapeGeometry& g :
+       {igmp::ShapeGeometry{igmp::Capsule{0.06, 0.2}}, igmp::ShapeGeometry{igmp::Sphere{0.04}},
+        igmp::ShapeGeometry{igmp::Capsule{0.03, 0.0}}}) {
+    const TriangleMesh mesh = igmp::tessellate(g);
+    expect_closed_and_consistent(mesh);
+    expect_outward(mesh);
+    double radius = 0, half = 0;
+    if (const auto* c = std::get_if<igmp::Capsule>(&g)) {
+      radius = c->radius;
+      half = c->half_length;
+    } else {
+      radius = std::get<igmp::Sphere>(g).radius;
+    }
+    for (const auto& v : mesh.vertices) {
+      // Distance from the inner segment equals the radius on a capsule's surface.
+      const Eigen::Vector3d closest(0, 0, std::clamp(v.z(), -half, half));
+      EXPECT_NEAR((v - closest).norm(), radius, 1e-12);
+    }
+    const double exact = igmp::shape_volume(g);
+    EXPECT_LT(igmp::mesh_volume(mesh), exact);
+    EXPECT_GT(igmp::mesh_volume(mesh), 0.97 * exact);
+  }
+}
+
+TEST(Shapes, FinerTessellationConvergesToTheVolume) {
+  const igmp::Capsule cap{0.05, 0.15};
+  igmp::TessellationSettings coarse, fine;
+  coarse.segments = 8;
+  coarse.rings = 2;
+  fine.segments = 64;
+  fine.rings = 16;
+  const double exact = igmp::shape_volume(cap);
+  const double e_coarse = exact - igmp::mesh_volume(igmp::tessellate(cap, coarse));
+  const double e_fine = exact - igmp::mesh_volume(igmp::tessellate(cap, fine));
+  EXPECT_GT(e_coarse, 0);
+  EXPECT_GT(e_fine, 0);
+  EXPECT_LT(e_fine, e_coarse / 10);
+}
+
+TEST(Shapes, CapsuleBetweenPlacesTheSegment) {
+  const Eigen::Vector3d a(0.1, -0.2, 0.3), b(0.4, 0.2, -0.1);
+  const Shape s = igmp::capsule_between(a, b, 0.05);
+  const auto& cap = std::get<igmp::Capsule>(s.geometry);
+  EXPECT_NEAR(cap.half_length, 0.5 * (b - a).norm(), 1e-12);
+  EXPECT_TRUE((s.frame_T_shape * Eigen::Vector3d(0, 0, cap.half_length)).isApprox(b, 1e-12));
+  EXPECT_TRUE((s.frame_T_shape * Eigen::Vector3d(0, 0, -cap.half_length)).isApprox(a, 1e-12));
+  const Shape degenerate = igmp::capsule_between(a, a, 0.05);
+  EXPECT_EQ(std::get<igmp::Capsule>(degenerate.geometry).half_length, 0.0);
+  EXPECT_NO_THROW(igmp::validate_shape(degenerate, "s"));
+}
+
+TEST(Shapes, ValidationNamesTheArgument) {
+  EXPECT_THROW(igmp::validate_shape(Shape::sphere(-1.0), "ball"), igmp::InvalidArgumentError);
+  EXPECT_THROW(igmp::validate_shape(Shape::box(Eigen::Vector3d(0.1, 0.0, 0.1)), "b"),
+               igmp::InvalidArgumentError);
+  EXPECT_THROW(igmp::validate_shape(Shape::cylinder(0.1, std::nan("")), "c"),
+               igmp::InvalidArgumentError);
+  EXPECT_THROW(igmp::validate_shape(Shape::capsule(0.1, -0.1), "c"), igmp::InvalidArgumentError);
+  Eigen::Isometry3d skew = Eigen::Isometry3d::Identity();
+  skew.linear()(0, 1) = 0.5;
+  EXPECT_THROW(igmp::validate_shape(Shape::sphere(0.1, skew), "s"), igmp::InvalidArgumentError);
+  TriangleMesh bad;
+  bad.vertices = {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
+  bad.triangles = {{0, 1, 3}};
+  try {
+    igmp::validate_shape(Shape{bad, Eigen::Isometry3d::Identity(), "m"}, "mesh");
+    FAIL() << "expected a throw";
+  } catch (const igmp::InvalidArgumentError& e) {
+    EXPECT_EQ(e.argument(), "mesh.triangles");
+    EXPECT_NE(std::string(e.what()).find("3"), std::string::npos);
+  }
+  igmp::TessellationSettings s;
+  s.segments = 2;
+  EXPECT_THROW((void)igmp::tessellate(igmp::Cylinder{}, s), igmp::InvalidArgumentError);
+  EXPECT_NO_THROW(igmp::validate_shape(Shape::box(Eigen::Vector3d(0.1, 0.2, 0.3)), "b"));
+}
+
+}  // namespace
