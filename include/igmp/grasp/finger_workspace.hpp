@@ -1,0 +1,380 @@
+/// @file finger_workspace.hpp
+/// Voxelised fingertip workspaces (thesis section 3.2, Fig. 3.4; FACTS.md §5).
+///
+/// For every finger the three actuated joints are sampled on a regular grid inside their limits
+/// (coupled joints are derived by the hand model), and every fingertip position falls into a cubic
+/// voxel of the finger base frame. Each occupied voxel keeps one sample: its fingertip position,
+/// the ideal force direction f and the joint values, so the map doubles as the inverse-kinematics
+/// look-up table the thesis describes ("this representation serves also as an inverse kinematics
+/// look-up table"). Lookup is O(1): a dense index grid over the finger's bounding box points into a
+/// compact voxel array.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "igmp/core/concepts.hpp"
+#include "igmp/core/error.hpp"
+#include "igmp/core/types.hpp"
+
+namespace igmp {
+
+/// How the finger workspaces are built.
+struct FingerWorkspaceSettings {
+  /// Voxel edge length [m]. The thesis' maps are a few millimetres; 2.5 mm keeps a DLR-HIT II
+  /// finger map at some 10^4-10^5 voxels.
+  double resolution = 0.0025;
+  /// Joint samples per voxel edge along the fastest-moving joint direction: the joint step of
+  /// joint k is resolution / (oversampling * max |d fingertip / d q_k|), so neighbouring samples
+  /// are at most resolution / oversampling apart and no voxel inside the workspace is skipped.
+  double oversampling = 1.5;
+  /// Upper bound on the samples per joint (keeps the build bounded for long or fast joints).
+  std::size_t max_samples_per_joint = 400;
+};
+
+/// One occupied voxel of a finger workspace: the stored sample.
+template <class Joints>
+struct WorkspaceVoxel {
+  /// Fingertip (contact) position of the stored sample, finger base frame [m].
+  Eigen::Vector3d position;
+  /// Unit ideal force direction f of the stored sample, finger base frame (thesis Fig. 3.5).
+  Eigen::Vector3d force_direction;
+  /// Actuated finger joints of the stored sample (the IK look-up table entry).
+  Joints joints;
+};
+
+/// The voxelised fingertip workspace of one finger (thesis section 3.2), in its finger base frame.
+///
+/// Build: every actuated joint is sampled uniformly between its limits (endpoints included); the
+/// step per joint comes from the largest fingertip speed of that joint, estimated by central
+/// differences on a coarse 7^3 grid of the joint box. A voxel stores the sample whose fingertip
+/// lies closest to the voxel centre (first one wins on ties), so the build is deterministic and the
+/// stored fingertip is always inside its voxel. Storage: the occupied voxels in a compact array
+/// sorted by grid index, plus a dense grid of 32-bit indices over the bounding box of the occupied
+/// voxels (about 0.5 MB per DLR-HIT II finger at 2.5 mm).
+///
+/// Immutable after construction, so `const` use is thread-safe.
+template <Hand H>
+class FingerWorkspace {
+ public:
+  /// The finger's actuated joints.
+  using Joints = typename H::FingerJoints;
+  /// The voxel payload.
+  using Voxel = WorkspaceVoxel<Joints>;
+  /// Marks an empty cell of the dense grid.
+  static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+
+  /// Samples finger `finger` of `hand`. Throws InvalidArgumentError for a bad finger index, a
+  /// non-positive resolution or oversampling, zero `max_samples_per_joint`, or joint limits with
+  /// lower > upper or non-finite values.
+  FingerWorkspace(const H& hand, std::size_t finger, const FingerWorkspaceSettings& settings = {})
+      : finger_(finger),
+        resolution_(settings.resolution),
+        inverse_resolution_(1.0 / settings.resolution) {
+    if (finger >= static_cast<std::size_t>(hand.finger_count()))
+      throw InvalidArgumentError("finger", "is " + std::to_string(finger) + " but the hand has " +
+                                               std::to_string(hand.finger_count()) + " fingers");
+    require_positive(settings.resolution, "settings.resolution");
+    require_positive(settings.oversampling, "settings.oversampling");
+    if (settings.max_samples_per_joint == 0)
+      throw InvalidArgumentError("settings.max_samples_per_joint", "must be >= 1, got 0");
+    build(hand, settings);
+  }
+
+  /// Index of the finger in the hand.
+  [[nodiscard]] std::size_t finger() const noexcept { return finger_; }
+  /// Voxel edge length [m].
+  [[nodiscard]] double resolution() const noexcept { return resolution_; }
+  /// Number of occupied voxels.
+  [[nodiscard]] std::size_t voxel_count() const noexcept { return voxels_.size(); }
+  /// All occupied voxels (sorted by grid index: x fastest, then y, then z).
+  [[nodiscard]] std::span<const Voxel> voxels() const noexcept { return voxels_; }
+  /// Voxel `index` (< voxel_count()).
+  [[nodiscard]] const Voxel& voxel(std::uint32_t index) const { return voxels_[index]; }
+  /// Number of joint samples taken per actuated joint.
+  [[nodiscard]] const std::vector<std::size_t>& samples_per_joint() const noexcept {
+    return samples_per_joint_;
+  }
+  /// Lower corner of the dense grid (finger base frame) [m].
+  [[nodiscard]] const Eigen::Vector3d& grid_origin() const noexcept { return origin_; }
+  /// Cells of the dense grid per axis.
+  [[nodiscard]] const std::array<std::int64_t, 3>& grid_size() const noexcept { return dims_; }
+  /// Axis-aligned box (finger base frame) that contains every occupied voxel.
+  [[nodiscard]] Eigen::AlignedBox3d bounding_box() const noexcept { return {origin_, upper_}; }
+
+  /// Index of the voxel that contains `base_p` (a point in the finger base frame), or kEmpty when
+  /// that voxel is unoccupied or outside the map (NaN input included). O(1).
+  [[nodiscard]] std::uint32_t find_index(const Eigen::Vector3d& base_p) const noexcept {
+    // Same arithmetic as the build (floor(p / resolution) on the global grid), so a stored
+    // fingertip always finds its own voxel, even on a voxel face.
+    const double fx = std::floor(base_p.x() * inverse_resolution_);
+    const double fy = std::floor(base_p.y() * inverse_resolution_);
+    const double fz = std::floor(base_p.z() * inverse_resolution_);
+    // The comparisons also reject NaN, so the casts below are always in range.
+    if (!(fx >= key_lo_.x() && fy >= key_lo_.y() && fz >= key_lo_.z() && fx <= key_hi_.x() &&
+          fy <= key_hi_.y() && fz <= key_hi_.z()))
+      return kEmpty;
+    const auto ix = static_cast<std::int64_t>(fx - key_lo_.x());
+    const auto iy = static_cast<std::int64_t>(fy - key_lo_.y());
+    const auto iz = static_cast<std::int64_t>(fz - key_lo_.z());
+    return cells_[static_cast<std::size_t>(ix + dims_[0] * (iy + dims_[1] * iz))];
+  }
+
+  /// The voxel that contains `base_p`, or nullptr (see find_index).
+  [[nodiscard]] const Voxel* find(const Eigen::Vector3d& base_p) const noexcept {
+    const std::uint32_t index = find_index(base_p);
+    return index == kEmpty ? nullptr : &voxels_[index];
+  }
+
+  /// Centre of the voxel `index` (finger base frame).
+  [[nodiscard]] Eigen::Vector3d voxel_center(std::uint32_t index) const {
+    const std::array<std::int64_t, 3> key = keys_[index];
+    return (Eigen::Vector3d(static_cast<double>(key[0]), static_cast<double>(key[1]),
+                            static_cast<double>(key[2])) +
+            Eigen::Vector3d::Constant(0.5)) *
+           resolution_;
+  }
+
+ private:
+  using Key = std::array<std::int64_t, 3>;
+
+  static std::uint64_t hash_key(const Key& key) noexcept {
+    // Keys are small (|k| < 2^20 for any sane finger); pack them into one 64-bit integer.
+    return (static_cast<std::uint64_t>(key[0] + (1 << 20)) << 42) ^
+           (static_cast<std::uint64_t>(key[1] + (1 << 20)) << 21) ^
+           static_cast<std::uint64_t>(key[2] + (1 << 20));
+  }
+
+  void build(const H& hand, const FingerWorkspaceSettings& settings) {
+    const Joints lower = hand.finger_lower_limits(finger_);
+    const Joints upper = hand.finger_upper_limits(finger_);
+    require_finite(lower, "hand.finger_lower_limits(" + std::to_string(finger_) + ")");
+    require_finite(upper, "hand.finger_upper_limits(" + std::to_string(finger_) + ")");
+    require_size(upper, lower.size(), "hand.finger_upper_limits(" + std::to_string(finger_) + ")");
+    for (Eigen::Index k = 0; k < lower.size(); ++k)
+      if (lower(k) > upper(k))
+        throw InvalidArgumentError("hand.finger_limits(" + std::to_string(finger_) + ")",
+                                   "joint " + std::to_string(k) + " has lower " +
+                                       std::to_string(lower(k)) + " > upper " +
+                                       std::to_string(upper(k)));
+    const auto dof = static_cast<std::size_t>(lower.size());
+
+    // Joint steps from the largest fingertip speed per joint on a coarse grid.
+    samples_per_joint_.assign(dof, 1);
+    const std::vector<double> speed = max_joint_speeds(hand, lower, upper);
+    for (std::size_t k = 0; k < dof; ++k) {
+      const double range =
+          upper(static_cast<Eigen::Index>(k)) - lower(static_cast<Eigen::Index>(k));
+      if (range <= 0.0 || speed[k] <= 0.0) continue;
+      const double step = settings.resolution / (settings.oversampling * speed[k]);
+      const double wanted = std::ceil(range / step) + 1.0;
+      samples_per_joint_[k] = static_cast<std::size_t>(
+          std::min(wanted, static_cast<double>(settings.max_samples_per_joint)));
+      samples_per_joint_[k] = std::max<std::size_t>(samples_per_joint_[k], 2);
+    }
+
+    struct Candidate {
+      Key key;
+      double distance2;
+      Voxel voxel;
+    };
+    struct KeyHash {
+      std::size_t operator()(const Key& key) const noexcept {
+        return static_cast<std::size_t>(hash_key(key) * 0x9e3779b97f4a7c15ull);
+      }
+    };
+    std::unordered_map<Key, Candidate, KeyHash> occupied;
+
+    // Odometer over the joint grid (any number of actuated joints).
+    std::vector<std::size_t> counter(dof, 0);
+    Joints joints = lower;
+    while (true) {
+      for (std::size_t k = 0; k < dof; ++k) {
+        const auto kk = static_cast<Eigen::Index>(k);
+        joints(kk) = samples_per_joint_[k] == 1
+                         ? lower(kk)
+                         : lower(kk) + (upper(kk) - lower(kk)) * static_cast<double>(counter[k]) /
+                                           static_cast<double>(samples_per_joint_[k] - 1);
+      }
+      const Eigen::Vector3d tip = hand.fingertip(finger_, joints);
+      // Far-off or non-finite fingertips would overflow the integer keys; a finger is never
+      // kilometres long, so such samples are dropped as broken model output.
+      if (tip.allFinite() && tip.cwiseAbs().maxCoeff() < 1e3) {
+        const Key key = key_of(tip);
+        const Eigen::Vector3d center =
+            (Eigen::Vector3d(static_cast<double>(key[0]), static_cast<double>(key[1]),
+                             static_cast<double>(key[2])) +
+             Eigen::Vector3d::Constant(0.5)) *
+            resolution_;
+        const double distance2 = (tip - center).squaredNorm();
+        auto [it, inserted] = occupied.try_emplace(key);
+        if (inserted || distance2 < it->second.distance2) {
+          Eigen::Vector3d force = hand.force_direction(finger_, joints);
+          const double norm = force.norm();
+          if (norm > 0.0 && std::isfinite(norm)) force /= norm;
+          it->second = Candidate{key, distance2, Voxel{tip, force, joints}};
+        }
+      }
+      std::size_t k = 0;
+      for (; k < dof; ++k) {
+        if (++counter[k] < samples_per_joint_[k]) break;
+        counter[k] = 0;
+      }
+      if (k == dof) break;
+    }
+
+    if (occupied.empty()) {
+      origin_.setZero();
+      upper_.setZero();
+      dims_ = {0, 0, 0};
+      key_lo_.setConstant(1.0);  // lo > hi: every lookup misses
+      key_hi_.setConstant(0.0);
+      return;
+    }
+    Key lo{std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::max(),
+           std::numeric_limits<std::int64_t>::max()};
+    Key hi{std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min(),
+           std::numeric_limits<std::int64_t>::min()};
+    for (const auto& entry : occupied)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], entry.first[a]);
+        hi[a] = std::max(hi[a], entry.first[a]);
+      }
+    for (int a = 0; a < 3; ++a) dims_[a] = hi[a] - lo[a] + 1;
+    if (static_cast<double>(dims_[0]) * static_cast<double>(dims_[1]) *
+            static_cast<double>(dims_[2]) >
+        static_cast<double>(std::uint32_t{1} << 30))
+      throw InvalidArgumentError(
+          "settings.resolution",
+          std::to_string(resolution_) + " m is too fine: the index grid would exceed 2^30 cells");
+    origin_ = Eigen::Vector3d(static_cast<double>(lo[0]), static_cast<double>(lo[1]),
+                              static_cast<double>(lo[2])) *
+              resolution_;
+    key_lo_ = Eigen::Vector3d(static_cast<double>(lo[0]), static_cast<double>(lo[1]),
+                              static_cast<double>(lo[2]));
+    key_hi_ = Eigen::Vector3d(static_cast<double>(hi[0]), static_cast<double>(hi[1]),
+                              static_cast<double>(hi[2]));
+    upper_ = (key_hi_ + Eigen::Vector3d::Ones()) * resolution_;
+
+    // Deterministic order: by dense grid index.
+    std::vector<std::pair<std::size_t, const Candidate*>> ordered;
+    ordered.reserve(occupied.size());
+    for (const auto& entry : occupied) {
+      const Key& key = entry.first;
+      const auto linear = static_cast<std::size_t>(
+          (key[0] - lo[0]) + dims_[0] * ((key[1] - lo[1]) + dims_[1] * (key[2] - lo[2])));
+      ordered.emplace_back(linear, &entry.second);
+    }
+    std::sort(ordered.begin(), ordered.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    cells_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]), kEmpty);
+    voxels_.reserve(ordered.size());
+    keys_.reserve(ordered.size());
+    for (const auto& [linear, candidate] : ordered) {
+      cells_[linear] = static_cast<std::uint32_t>(voxels_.size());
+      voxels_.push_back(candidate->voxel);
+      keys_.push_back(candidate->key);
+    }
+  }
+
+  [[nodiscard]] Key key_of(const Eigen::Vector3d& p) const noexcept {
+    return {static_cast<std::int64_t>(std::floor(p.x() * inverse_resolution_)),
+            static_cast<std::int64_t>(std::floor(p.y() * inverse_resolution_)),
+            static_cast<std::int64_t>(std::floor(p.z() * inverse_resolution_))};
+  }
+
+  std::vector<double> max_joint_speeds(const H& hand, const Joints& lower,
+                                       const Joints& upper) const {
+    const auto dof = static_cast<std::size_t>(lower.size());
+    std::vector<double> speed(dof, 0.0);
+    constexpr std::size_t kCoarse = 7;
+    std::vector<std::size_t> counter(dof, 0);
+    Joints joints = lower;
+    while (true) {
+      for (std::size_t k = 0; k < dof; ++k) {
+        const auto kk = static_cast<Eigen::Index>(k);
+        joints(kk) = lower(kk) + (upper(kk) - lower(kk)) * static_cast<double>(counter[k]) /
+                                     static_cast<double>(kCoarse - 1);
+      }
+      for (std::size_t k = 0; k < dof; ++k) {
+        const auto kk = static_cast<Eigen::Index>(k);
+        const double range = upper(kk) - lower(kk);
+        if (range <= 0.0) continue;
+        const double h = 1e-4 * range;
+        Joints plus = joints, minus = joints;
+        plus(kk) = std::min(upper(kk), joints(kk) + h);
+        minus(kk) = std::max(lower(kk), joints(kk) - h);
+        const double dq = plus(kk) - minus(kk);
+        const double v =
+            (hand.fingertip(finger_, plus) - hand.fingertip(finger_, minus)).norm() / dq;
+        if (std::isfinite(v)) speed[k] = std::max(speed[k], v);
+      }
+      std::size_t k = 0;
+      for (; k < dof; ++k) {
+        if (++counter[k] < kCoarse) break;
+        counter[k] = 0;
+      }
+      if (k == dof) break;
+    }
+    // Speeds can peak between coarse grid points; 25 % margin.
+    for (double& v : speed) v *= 1.25;
+    return speed;
+  }
+
+  std::size_t finger_;
+  double resolution_;
+  double inverse_resolution_ = 1.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d upper_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d key_lo_ = Eigen::Vector3d::Ones();  // smallest occupied key per axis
+  Eigen::Vector3d key_hi_ = Eigen::Vector3d::Zero();  // largest occupied key per axis
+  std::array<std::int64_t, 3> dims_{0, 0, 0};
+  std::vector<std::uint32_t> cells_;
+  std::vector<Voxel> voxels_;
+  std::vector<Key> keys_;
+  std::vector<std::size_t> samples_per_joint_;
+};
+
+/// The workspaces of all fingers of a hand plus the cached finger mounts (hand_T_fingerbase).
+template <Hand H>
+class FingerWorkspaces {
+ public:
+  /// Builds one FingerWorkspace per finger with the same settings.
+  explicit FingerWorkspaces(const H& hand, const FingerWorkspaceSettings& settings = {}) {
+    const auto count = static_cast<std::size_t>(hand.finger_count());
+    fingers_.reserve(count);
+    hand_T_base_.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      fingers_.emplace_back(hand, i, settings);
+      const Eigen::Isometry3d mount = hand.finger_base(i);
+      require_valid_pose(mount, "hand.finger_base(" + std::to_string(i) + ")");
+      hand_T_base_.push_back(mount);
+    }
+  }
+  /// Number of fingers.
+  [[nodiscard]] std::size_t finger_count() const noexcept { return fingers_.size(); }
+  /// Workspace of finger `i`.
+  [[nodiscard]] const FingerWorkspace<H>& operator[](std::size_t i) const { return fingers_[i]; }
+  /// Mount of finger `i`: hand_T_fingerbase.
+  [[nodiscard]] const Eigen::Isometry3d& hand_T_base(std::size_t i) const {
+    return hand_T_base_[i];
+  }
+
+ private:
+  std::vector<FingerWorkspace<H>> fingers_;
+  std::vector<Eigen::Isometry3d> hand_T_base_;
+};
+
+}  // namespace igmp

@@ -1,0 +1,194 @@
+/// @file reachable_points.hpp
+/// The object points each finger can reach and push on for a given hand pose (thesis section 3.2,
+/// Fig. 3.5; FACTS.md §5): the Voxmap-Pointshell test of the finger workspaces against the object's
+/// pointshell, followed by the 45-degree test between the voxel's force direction f and the
+/// inward surface normal -n.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "igmp/core/concepts.hpp"
+#include "igmp/core/error.hpp"
+#include "igmp/core/types.hpp"
+#include "igmp/grasp/finger_workspace.hpp"
+
+namespace igmp {
+
+/// A pointshell point one finger reaches, with the workspace voxel (IK look-up entry) it lies in.
+struct ReachablePoint {
+  /// Pointshell index of the point.
+  std::uint32_t point;
+  /// Index of the finger-workspace voxel that contains it (FingerWorkspace::voxel).
+  std::uint32_t voxel;
+};
+
+/// Reachable points of every finger for one hand pose. Reused between queries (the vectors keep
+/// their capacity, so repeated queries do not allocate once warmed up).
+struct ReachablePoints {
+  /// `fingers[i]`: the points finger i reaches, in increasing pointshell index.
+  std::vector<std::vector<ReachablePoint>> fingers;
+
+  /// Number of fingers with at least one reachable point (the PCA feedback of thesis section
+  /// 4.1.1 needs ">= 2 fingers reach the object").
+  [[nodiscard]] std::size_t reaching_fingers() const noexcept {
+    std::size_t count = 0;
+    for (const auto& finger : fingers) count += finger.empty() ? 0u : 1u;
+    return count;
+  }
+};
+
+/// Settings of the reachability test.
+struct ReachabilitySettings {
+  /// Largest angle between the voxel's force direction f and -n (thesis section 3.2: 45 deg) [rad].
+  double max_angle = std::numbers::pi / 4.0;
+};
+
+/// Finds the reachable points of a pointshell for hand poses (thesis section 3.2).
+///
+/// The query keeps its own copy of the pointshell's points and normals (object frame) plus their
+/// bounding sphere. Per finger it composes base_T_object once, rejects the whole finger when the
+/// object's bounding sphere misses the workspace box, and otherwise maps every point into the
+/// finger base frame, where the workspace box test and the O(1) voxel lookup come first and the
+/// normal is rotated only for points inside an occupied voxel.
+///
+/// Thread-safe for concurrent `const` calls with distinct output objects.
+template <Hand H>
+class ReachablePointQuery {
+ public:
+  /// `points` and `normals` (object frame, outward normals; normalised on copy) of the same size,
+  /// at least one. Throws InvalidArgumentError for empty or mismatched input, non-finite values,
+  /// zero normals, or a
+  /// `max_angle` outside (0, pi].
+  ReachablePointQuery(const FingerWorkspaces<H>& workspaces,
+                      std::span<const Eigen::Vector3d> points,
+                      std::span<const Eigen::Vector3d> normals,
+                      const ReachabilitySettings& settings = {})
+      : workspaces_(&workspaces),
+        points_(points.begin(), points.end()),
+        normals_(normals.begin(), normals.end()) {
+    if (points.empty()) throw InvalidArgumentError("points", "is empty");
+    if (points.size() != normals.size())
+      throw InvalidArgumentError("normals", "has " + std::to_string(normals.size()) +
+                                                " entries but points has " +
+                                                std::to_string(points.size()));
+    if (points.size() > std::size_t{0xffffffffu})
+      throw InvalidArgumentError("points", "has more than 2^32 - 1 entries");
+    require_finite(settings.max_angle, "settings.max_angle");
+    if (!(settings.max_angle > 0.0 && settings.max_angle <= std::numbers::pi))
+      throw InvalidArgumentError("settings.max_angle",
+                                 "must be in (0, pi], got " + std::to_string(settings.max_angle));
+    cos_max_angle_ = std::cos(settings.max_angle);
+    Eigen::AlignedBox3d box;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      require_finite(points_[i], "points[" + std::to_string(i) + "]");
+      require_finite(normals_[i], "normals[" + std::to_string(i) + "]");
+      const double length = normals_[i].norm();
+      if (!(length > 1e-12))
+        throw InvalidArgumentError("normals[" + std::to_string(i) + "]", "has zero length");
+      normals_[i] /= length;  // unit normals keep the hot loop free of square roots
+      box.extend(points_[i]);
+    }
+    center_ = box.center();
+    for (const Eigen::Vector3d& p : points_) radius_ = std::max(radius_, (p - center_).norm());
+  }
+
+  /// The workspaces queried.
+  [[nodiscard]] const FingerWorkspaces<H>& workspaces() const noexcept { return *workspaces_; }
+  /// Number of pointshell points.
+  [[nodiscard]] std::size_t point_count() const noexcept { return points_.size(); }
+  /// Point `i` (object frame).
+  [[nodiscard]] const Eigen::Vector3d& point(std::size_t i) const { return points_[i]; }
+  /// Outward normal `i` (object frame).
+  [[nodiscard]] const Eigen::Vector3d& normal(std::size_t i) const { return normals_[i]; }
+  /// Cosine of the largest accepted angle between f and -n.
+  [[nodiscard]] double cos_max_angle() const noexcept { return cos_max_angle_; }
+
+  /// base_T_object of finger `finger` for the hand pose `object_T_hand`.
+  [[nodiscard]] Eigen::Isometry3d base_T_object(const Eigen::Isometry3d& object_T_hand,
+                                                std::size_t finger) const {
+    return (object_T_hand * workspaces_->hand_T_base(finger)).inverse(Eigen::Isometry);
+  }
+
+  /// Fills `out` with the reachable points of every finger for `object_T_hand` (validated).
+  void compute(const Eigen::Isometry3d& object_T_hand, ReachablePoints& out) const {
+    require_valid_pose(object_T_hand, "object_T_hand");
+    const std::size_t count = workspaces_->finger_count();
+    out.fingers.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      out.fingers[i].clear();
+      scan(object_T_hand, i, [&](std::uint32_t point, std::uint32_t voxel) {
+        out.fingers[i].push_back(ReachablePoint{point, voxel});
+        return true;
+      });
+    }
+  }
+
+  /// Number of fingers that reach at least one point for `object_T_hand` (validated); stops each
+  /// finger's scan at its first reachable point, so it is cheaper than `compute`.
+  [[nodiscard]] std::size_t count_reaching_fingers(const Eigen::Isometry3d& object_T_hand) const {
+    require_valid_pose(object_T_hand, "object_T_hand");
+    std::size_t reaching = 0;
+    for (std::size_t i = 0; i < workspaces_->finger_count(); ++i) {
+      bool found = false;
+      scan(object_T_hand, i, [&](std::uint32_t, std::uint32_t) {
+        found = true;
+        return false;
+      });
+      reaching += found ? 1u : 0u;
+    }
+    return reaching;
+  }
+
+  /// True when `point` passes the reachability test of finger `finger` in voxel `voxel` for a
+  /// given base_T_object (used by tests and by the evaluator's consistency checks).
+  [[nodiscard]] bool normal_test(const Eigen::Isometry3d& base_T_object, std::uint32_t point,
+                                 const typename FingerWorkspace<H>::Voxel& voxel) const {
+    const Eigen::Vector3d inward = -(base_T_object.linear() * normals_[point]);
+    return inward.dot(voxel.force_direction) >= cos_max_angle_;
+  }
+
+ private:
+  /// Calls `visit(point, voxel)` for every reachable point of finger `finger` in increasing point
+  /// order until `visit` returns false.
+  template <class Visit>
+  void scan(const Eigen::Isometry3d& object_T_hand, std::size_t finger, Visit&& visit) const {
+    const FingerWorkspace<H>& workspace = (*workspaces_)[finger];
+    if (workspace.voxel_count() == 0) return;
+    const Eigen::Isometry3d base_T_object = this->base_T_object(object_T_hand, finger);
+    const Eigen::Matrix3d rotation = base_T_object.linear();
+    const Eigen::Vector3d translation = base_T_object.translation();
+    // Whole-finger reject: the object's bounding sphere against the workspace box.
+    const Eigen::AlignedBox3d box = workspace.bounding_box();
+    const Eigen::Vector3d center = rotation * center_ + translation;
+    if (box.squaredExteriorDistance(center) > radius_ * radius_) return;
+    const double cos_max = cos_max_angle_;
+    const auto n = static_cast<std::uint32_t>(points_.size());
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Eigen::Vector3d p = rotation * points_[j] + translation;
+      const std::uint32_t v = workspace.find_index(p);
+      if (v == FingerWorkspace<H>::kEmpty) continue;
+      const Eigen::Vector3d inward = -(rotation * normals_[j]);
+      if (inward.dot(workspace.voxel(v).force_direction) < cos_max) continue;
+      if (!visit(j, v)) return;
+    }
+  }
+
+  const FingerWorkspaces<H>* workspaces_;
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<Eigen::Vector3d> normals_;
+  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
+  double radius_ = 0.0;
+  double cos_max_angle_ = std::cos(std::numbers::pi / 4.0);
+};
+
+}  // namespace igmp
