@@ -1,0 +1,158 @@
+/// @file numeric_ik.hpp
+/// Numeric inverse kinematics for any `igmp::Kinematics` model: Levenberg-Marquardt (damped least
+/// squares with an error-dependent damping, Sugihara 2011) with the step projected onto the joint
+/// limits, random restarts from the caller's rng and an iteration and time budget. It plays the
+/// role of the optimisation-based solver behind the thesis' IvKinSpaceJustin (section 5.5).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <random>
+
+#include "igmp/core/concepts.hpp"
+#include "igmp/core/random.hpp"
+#include "igmp/core/types.hpp"
+
+namespace igmp {
+
+/// Settings of `NumericIk` (defaults: the tolerances the planner needs, thesis section 5.5).
+struct IkSettings {
+  double position_tolerance = 1e-4;     ///< Max tool position error (m).
+  double orientation_tolerance = 1e-3;  ///< Max tool rotation error (rad).
+  int max_iterations = 100;             ///< Iterations per attempt.
+  int max_restarts = 8;                 ///< Attempts after the seeded one, from random configs.
+  /// Constant part of the LM damping (m^2-scale); the error-dependent part is E = |e|^2 / 2.
+  double damping = 1e-3;
+  double max_step = 0.5;     ///< Max joint step norm per iteration (rad / m).
+  double time_budget = 0.0;  ///< Wall-clock budget per solve (s); <= 0 means none.
+};
+
+/// Throws InvalidArgumentError unless the settings are usable.
+inline void validate(const IkSettings& s) {
+  require_positive(s.position_tolerance, "settings.position_tolerance");
+  require_positive(s.orientation_tolerance, "settings.orientation_tolerance");
+  if (s.max_iterations < 1)
+    throw InvalidArgumentError("settings.max_iterations",
+                               "must be >= 1, got " + std::to_string(s.max_iterations));
+  if (s.max_restarts < 0)
+    throw InvalidArgumentError("settings.max_restarts",
+                               "must be >= 0, got " + std::to_string(s.max_restarts));
+  require_positive(s.damping, "settings.damping");
+  require_positive(s.max_step, "settings.max_step");
+  require_finite(s.time_budget, "settings.time_budget");
+}
+
+/// Tool pose error (position; rotation vector), both in the base frame: target minus current.
+inline Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& base_T_target,
+                                              const Eigen::Isometry3d& base_T_tool) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = base_T_target.translation() - base_T_tool.translation();
+  const Eigen::AngleAxisd rotation(base_T_target.linear() * base_T_tool.linear().transpose());
+  e.tail<3>() = rotation.angle() * rotation.axis();
+  return e;
+}
+
+/// Numeric IK over a `Kinematics` model K (kept by reference: it must outlive the solver).
+/// Models that provide `pose_and_jacobian(q, pose, jac)` with a fixed-size 6 x dof `jac` get an
+/// allocation-free inner loop. `solve` is const and thread-safe.
+template <Kinematics K>
+class NumericIk {
+ public:
+  using Configuration = typename K::Configuration;
+
+  /// Keeps `kinematics` by reference; validates `settings` (InvalidArgumentError).
+  explicit NumericIk(const K& kinematics, IkSettings settings = {})
+      : kinematics_(&kinematics), settings_(settings) {
+    validate(settings_);
+  }
+
+  /// The settings in use.
+  [[nodiscard]] const IkSettings& settings() const noexcept { return settings_; }
+
+  /// A configuration within the joint limits whose tool pose is within the tolerances of
+  /// `base_T_target`, or nullopt. The first attempt starts at `seed` (clamped into the limits),
+  /// the following ones at uniform random configurations drawn from `rng`. Throws
+  /// InvalidArgumentError for a non-rigid target or a non-finite / wrong-size seed.
+  [[nodiscard]] std::optional<Configuration> solve(
+      const Eigen::Isometry3d& base_T_target, const Configuration& seed,
+      std::uniform_random_bit_generator auto& rng) const {
+    require_valid_pose(base_T_target, "base_T_target");
+    const auto n = static_cast<Eigen::Index>(kinematics_->dof());
+    require_size(seed, n, "seed");
+    require_finite(seed, "seed");
+    const Configuration lower = kinematics_->lower_limits();
+    const Configuration upper = kinematics_->upper_limits();
+    const auto start = std::chrono::steady_clock::now();
+    const bool timed = settings_.time_budget > 0.0;
+    auto out_of_time = [&] {
+      return timed &&
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+                 settings_.time_budget;
+    };
+    for (int attempt = 0; attempt <= settings_.max_restarts; ++attempt) {
+      Configuration q = attempt == 0 ? Configuration(seed.cwiseMax(lower).cwiseMin(upper))
+                                     : Configuration(uniform_in_box(rng, lower, upper));
+      if (descend(base_T_target, q, lower, upper, out_of_time)) return q;
+      if (out_of_time()) break;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  static constexpr int kRows = Configuration::RowsAtCompileTime;
+  using Jacobian = Eigen::Matrix<double, 6, kRows>;
+  using Square = Eigen::Matrix<double, kRows, kRows>;
+
+  void evaluate(const Configuration& q, Eigen::Isometry3d& pose, Jacobian& jac) const {
+    if constexpr (requires { kinematics_->pose_and_jacobian(q, pose, jac); }) {
+      kinematics_->pose_and_jacobian(q, pose, jac);
+    } else {
+      pose = kinematics_->tool_pose(q);
+      jac = kinematics_->jacobian(q);
+    }
+  }
+
+  bool converged(const Eigen::Matrix<double, 6, 1>& e) const {
+    return e.head<3>().norm() <= settings_.position_tolerance &&
+           e.tail<3>().norm() <= settings_.orientation_tolerance;
+  }
+
+  // One LM descent from q (in place). True when q reached the tolerances.
+  template <class OutOfTime>
+  bool descend(const Eigen::Isometry3d& target, Configuration& q, const Configuration& lower,
+               const Configuration& upper, OutOfTime& out_of_time) const {
+    Eigen::Isometry3d pose;
+    Jacobian jac(6, q.size());
+    evaluate(q, pose, jac);
+    Eigen::Matrix<double, 6, 1> e = pose_error(target, pose);
+    for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
+      if (converged(e)) return true;
+      if ((iteration & 7) == 7 && out_of_time()) return false;
+      // Sugihara's damping E + w: large far from the target (robust), small near it (quadratic
+      // convergence), never zero (singular configurations stay solvable).
+      const double damping = 0.5 * e.squaredNorm() + settings_.damping;
+      Square h = jac.transpose() * jac;
+      h.diagonal().array() += damping;
+      Configuration step = h.ldlt().solve(jac.transpose() * e);
+      const double norm = step.norm();
+      if (norm > settings_.max_step) step *= settings_.max_step / norm;
+      // Projected step: the joint limits are a box, so clamping is the projection onto it.
+      const Configuration next = (q + step).cwiseMax(lower).cwiseMin(upper);
+      if ((next - q).squaredNorm() < 1e-24) return false;  // stuck on a limit or a minimum
+      q = next;
+      evaluate(q, pose, jac);
+      e = pose_error(target, pose);
+    }
+    return converged(e);
+  }
+
+  const K* kinematics_;
+  IkSettings settings_;
+};
+
+}  // namespace igmp
