@@ -72,6 +72,12 @@ inline constexpr std::array<double, 7> kDhAlpha = {std::numbers::pi / 2,
 /// Flange (L7) to palm frame along the flange z axis (m) [S/E: "0.1011 beyond the last joint"].
 inline constexpr double kFlangeToPalm = 0.1011;
 
+/// Right arm home posture (deg), see Arm::home() [E].
+inline constexpr std::array<double, 7> kRightArmHomeDeg = {-90, 10, -105, -100, -10, 60, 0};
+/// Left arm rest posture (deg): upper arm hanging 15 deg outward from vertical, elbow slightly bent
+/// outward, away from the table and the right arm's workspace [E].
+inline constexpr std::array<double, 7> kLeftArmRestDeg = {90, 45, 0, 15, 0, 0, 0};
+
 namespace detail {
 inline constexpr double kDeg = std::numbers::pi / 180.0;
 inline constexpr std::array<double, 7> kLowerDeg = {-170, -120, -170, -120, -170, -45, -45};
@@ -170,11 +176,14 @@ class Arm {
     chain_.link_poses(q, out);
   }
 
-  /// A natural collision-free start: elbow out to the side, hand in front of the chest above table
-  /// height, palm facing down-forward [E: chosen by us].
+  /// A natural collision-free start [E: chosen by us]. Right arm: (-90, 10, -105, -100, -10, 60, 0)
+  /// deg, elbow out to the side at shoulder height (~1.05 m), hand ~0.5 m in front of the right
+  /// chest at ~1.0 m (above a 0.75-0.85 m table), approach axis horizontal, pointing forward-left.
+  /// Left arm: its rest posture, `kLeftArmRestDeg`, hanging down beside the torso, 15 deg outward.
   [[nodiscard]] Configuration home() const {
+    const std::array<double, 7>& deg = side_ == Side::kRight ? kRightArmHomeDeg : kLeftArmRestDeg;
     Configuration q;
-    q << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+    for (std::size_t i = 0; i < 7; ++i) q(static_cast<Eigen::Index>(i)) = deg[i] * detail::kDeg;
     return q;
   }
 

@@ -20,12 +20,9 @@ struct Robot {
   Hand hand;                         ///< The right hand (the left one is not modelled).
 };
 
-/// Rest posture of the left arm: hanging down beside the torso, away from the table [E].
-inline Arm::Configuration left_arm_rest_configuration() {
-  Arm::Configuration q;
-  q << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
-  return q;
-}
+/// Rest posture of the left arm (`kLeftArmRestDeg`): hanging down beside the torso, 15 deg
+/// outward, away from the table and the right arm [E].
+inline Arm::Configuration left_arm_rest_configuration() { return Arm(Side::kLeft).home(); }
 
 /// The default SpaceJustin.
 inline Robot make_robot() {
