@@ -1,0 +1,401 @@
+/// @file grasp_rrt.hpp
+/// Grasp-RRT (Vahrenkamp, Asfour, Dillmann, ICRA 2010), the baseline of thesis chapter 6 (Tables
+/// 6.1-6.4), as FACTS.md §7 describes it, on igmp's robot, collision checker and epsilon quality.
+/// Benchmark code, not part of the library.
+///
+/// One tree grows from the start. Every cycle, with probability `grasp_probability` (0.1) a grasp
+/// extension, else a normal RRT extension toward a uniform sample (step `range`, the same core
+/// extend() as igmp's planners). Every node whose grasp centre point (GCP) lies within
+/// `binning_radius` (0.6 m) of the object centre is binned by its direction from the object
+/// centre on an approach sphere (radius 0.1 m; `approach_bins` spiral points, FACTS.md §6). A grasp
+/// extension:
+/// 1. picks the least-used non-empty bin (ties: the first), counts the use, and a uniformly drawn
+///    node in it;
+/// 2. aims the hand at the object: the target is the pointshell point closest to the GCP; the
+///    desired motion moves the GCP toward it and turns the approach axis toward it;
+/// 3. moves by damped-pseudo-inverse Jacobian steps limited to `max_step_translation` (10 mm) and
+///    `max_step_rotation` (10 deg), up to `max_approach_steps` (300); every step is a
+///    motion-checked edge added to the tree; it stops at the first step that would collide or leave
+///    the joint limits, when the GCP is within `stop_distance` of the target, or after the step
+///    budget;
+/// 4. closes the hand where it stopped (FingerCloser) and accepts the grasp when >= `min_contacts`
+///    (3) fingers touch, the epsilon quality is >= `min_epsilon` (0.01) and the closed hand is
+///    valid for the checker's grasp test (fingertips may touch the target).
+/// The GCP is a point fixed in the hand frame [E: Simox defines one per hand; ours is the centroid
+/// of the fingertips at the half-closed posture, a point between the fingers ahead of the palm].
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <vector>
+
+#include "finger_closing.hpp"
+#include "igmp/core/concepts.hpp"
+#include "igmp/core/random.hpp"
+#include "igmp/core/status.hpp"
+#include "igmp/core/stop_condition.hpp"
+#include "igmp/core/timer.hpp"
+#include "igmp/core/types.hpp"
+#include "igmp/geometry/pointshell.hpp"
+#include "igmp/planning/rrt_connect.hpp"
+#include "igmp/planning/tree.hpp"
+
+namespace igmp::baselines {
+
+/// Settings of GraspRrt (FACTS.md §7 where it gives a value).
+struct GraspRrtSettings {
+  std::uint64_t seed = 1;
+  /// Share of cycles that try a grasp extension.
+  double grasp_probability = 0.1;
+  /// RRT step (rad, Euclidean in C-space); the same value as igmp's planners by default.
+  double range = 0.35;
+  /// Nodes with the GCP closer than this to the object centre are binned (m).
+  double binning_radius = 0.6;
+  /// Radius of the approach sphere (m); bins are directions, so it only names the sphere.
+  double approach_sphere_radius = 0.1;
+  /// Number of direction bins on the approach sphere [E: not stated in FACTS; 100 spiral points].
+  std::size_t approach_bins = 100;
+  /// Jacobian approach: largest GCP translation (m) and rotation (rad) per step, step budget.
+  double max_step_translation = 0.010;
+  double max_step_rotation = 10.0 * std::numbers::pi / 180.0;
+  std::size_t max_approach_steps = 300;
+  /// The approach ends when the GCP is this close to its target point (m) [E].
+  double stop_distance = 0.002;
+  /// Damping of the pseudo-inverse (keeps steps bounded near singularities) [E].
+  double damping = 1e-3;
+  /// Acceptance of a closed hand.
+  std::size_t min_contacts = 3;
+  double min_epsilon = 0.01;
+  /// The closing search (mu 0.35, 8 edges).
+  FingerClosingSettings closing{};
+  /// Waypoints of the finger-closing motion appended to the path (>= 1).
+  std::size_t closing_steps = 10;
+};
+
+/// Statistics of one GraspRrt::solve call.
+struct GraspRrtStatistics {
+  std::uint64_t iterations = 0;
+  std::uint64_t grasp_extensions = 0;    ///< approach + close attempts
+  std::uint64_t approach_steps = 0;      ///< Jacobian steps taken in all approaches
+  std::uint64_t grasps_closed = 0;       ///< closings evaluated
+  std::uint64_t grasps_low_quality = 0;  ///< closings with too few contacts or low epsilon
+  std::uint64_t grasps_colliding = 0;    ///< good closings rejected by the grasp collision test
+  std::size_t tree_size = 0;
+  std::size_t binned_nodes = 0;
+  double seconds_total = 0.0;
+  double seconds_collision = 0.0;  ///< time inside the checker
+  double seconds_closing = 0.0;    ///< time in the closing search and its scoring
+};
+
+/// The answer of GraspRrt::solve.
+template <class Q, class F>
+struct GraspRrtResult {
+  Status status = Status::kTimeout;
+  /// Arm configurations start -> grasp (fingers open along it).
+  std::vector<Q> path;
+  /// Finger joints at the grasp, and the closing motion open -> grasp (`closing_steps` postures).
+  std::vector<F> grasp_fingers;
+  std::vector<std::vector<F>> closing;
+  std::size_t contacts = 0;
+  double epsilon = 0.0;
+  Eigen::Isometry3d world_T_hand = Eigen::Isometry3d::Identity();
+  GraspRrtStatistics statistics;
+  [[nodiscard]] bool solved() const noexcept { return status == Status::kSolved; }
+};
+
+namespace detail {
+
+/// Counts the time the checker takes (the collision share).
+template <class Checker, class Q, class F>
+class CollisionClock {
+ public:
+  CollisionClock(Checker& checker, double& seconds) : checker_(&checker), seconds_(&seconds) {}
+  bool is_valid(const Q& q) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = checker_->is_valid(q);
+    *seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return ok;
+  }
+  bool is_valid_motion(const Q& a, const Q& b) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = checker_->is_valid_motion(a, b);
+    *seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return ok;
+  }
+  bool is_valid_grasp(const Q& q, std::span<const F> fingers) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = checker_->is_valid_grasp(q, fingers);
+    *seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return ok;
+  }
+
+ private:
+  Checker* checker_;
+  double* seconds_;
+};
+
+/// Spiral points on the unit sphere (FACTS.md §6), the approach bins.
+inline std::vector<Eigen::Vector3d> spiral_directions(std::size_t n) {
+  std::vector<Eigen::Vector3d> out(n);
+  double phi = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double h =
+        n == 1 ? 0.0 : -1.0 + 2.0 * static_cast<double>(k) / static_cast<double>(n - 1);
+    const double theta = std::acos(std::clamp(h, -1.0, 1.0));
+    if (k == 0 || k + 1 == n)
+      phi = 0.0;
+    else
+      phi = std::fmod(phi + 3.6 / std::sqrt(static_cast<double>(n)) / std::sqrt(1.0 - h * h),
+                      2.0 * std::numbers::pi);
+    out[k] = Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), h);
+  }
+  return out;
+}
+
+}  // namespace detail
+
+/// Grasp-RRT over an arm `Arm` (igmp::Kinematics), a hand `H` and a checker with the integrated
+/// planner's interface (is_valid, is_valid_motion, set_finger_joints, is_valid_grasp). Holds
+/// references to everything (they must outlive it); not thread-safe.
+template <Kinematics Arm, Hand H, class Checker>
+class GraspRrt {
+ public:
+  using Q = typename Arm::Configuration;
+  using F = typename H::FingerJoints;
+  using Result = GraspRrtResult<Q, F>;
+  using Settings = GraspRrtSettings;
+
+  /// `shell` is the target's pointshell in its own frame, at `world_T_object` in the world.
+  GraspRrt(const Arm& arm, const H& hand, Checker& checker, const Pointshell& shell,
+           const Eigen::Isometry3d& world_T_object, Settings settings = {})
+      : arm_(arm),
+        hand_(hand),
+        checker_(checker),
+        shell_(shell),
+        world_T_object_(world_T_object),
+        settings_(settings),
+        closer_(hand, shell, settings.closing),
+        bins_(detail::spiral_directions(std::max<std::size_t>(1, settings.approach_bins))) {
+    require_valid_pose(world_T_object, "world_T_object");
+    require_positive(settings.range, "settings.range");
+    require_positive(settings.max_step_translation, "settings.max_step_translation");
+    require_positive(settings.max_step_rotation, "settings.max_step_rotation");
+    if (settings.closing_steps == 0)
+      throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
+    world_points_.reserve(shell.size());
+    for (std::size_t p = 0; p < shell.size(); ++p)
+      world_points_.push_back(world_T_object * shell.point(p));
+    // GCP: centroid of the fingertips at the half-closed posture, hand frame.
+    gcp_hand_.setZero();
+    for (std::size_t i = 0; i < hand.finger_count(); ++i) {
+      const F half = 0.5 * (F(hand.finger_lower_limits(i)) + F(hand.finger_upper_limits(i)));
+      gcp_hand_ += hand.finger_base(i) * Eigen::Vector3d(hand.fingertip(i, half));
+    }
+    gcp_hand_ /= static_cast<double>(hand.finger_count());
+  }
+
+  /// The grasp centre point in the hand frame.
+  [[nodiscard]] const Eigen::Vector3d& gcp_in_hand() const noexcept { return gcp_hand_; }
+
+  /// Plans from `start` with the fingers at `open` (one per finger) until a grasp or `stop`.
+  [[nodiscard]] Result solve(const Q& start, const std::vector<F>& open,
+                             const StopCondition& stop) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Result result;
+    GraspRrtStatistics& st = result.statistics;
+    Clock clock(checker_, st.seconds_collision);
+    Core core(arm_.lower_limits(), arm_.upper_limits(), clock, clock,
+              RrtConnectSettings{settings_.range});
+    Rng rng(settings_.seed);
+    auto finish = [&](Status status) {
+      result.status = status;
+      st.seconds_total =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return result;
+    };
+    if (open.size() != hand_.finger_count())
+      throw InvalidArgumentError("open", "has " + std::to_string(open.size()) +
+                                             " entries, the hand has " +
+                                             std::to_string(hand_.finger_count()) + " fingers");
+    checker_.set_finger_joints(std::span<const F>(open));
+    if (!core.in_bounds(start) || !clock.is_valid(start)) return finish(Status::kInvalidStart);
+
+    TreeType tree(start);
+    members_.assign(bins_.size(), {});
+    uses_.assign(bins_.size(), 0);
+    st.binned_nodes = 0;
+    bin_node(tree, 0, st);
+    while (true) {
+      const StopReason reason = stop.check(st.iterations);
+      if (reason != StopReason::kNone) {
+        st.tree_size = tree.size();
+        return finish(reason == StopReason::kTimeLimit   ? Status::kTimeout
+                      : reason == StopReason::kCancelled ? Status::kCancelled
+                                                         : Status::kIterationLimit);
+      }
+      ++st.iterations;
+      if (uniform01(rng) < settings_.grasp_probability && st.binned_nodes > 0) {
+        if (grasp_extension(tree, core, clock, open, rng, result, stop)) {
+          st.tree_size = tree.size();
+          return finish(Status::kSolved);
+        }
+      } else {
+        const ExtendResult e = core.extend(tree, core.sample_uniform(rng));
+        if (e.status != ExtendStatus::kTrapped && e.added > 0) bin_node(tree, e.node, st);
+      }
+    }
+  }
+
+ private:
+  using Clock = detail::CollisionClock<Checker, Q, F>;
+  using Core = RrtConnect<Q, Clock, Clock>;
+  using TreeType = typename Core::TreeType;
+
+  Eigen::Vector3d gcp_world(const Eigen::Isometry3d& world_T_hand) const {
+    return world_T_hand * gcp_hand_;
+  }
+
+  void bin_node(const TreeType& tree, std::size_t node, GraspRrtStatistics& st) {
+    const Eigen::Vector3d gcp = gcp_world(arm_.tool_pose(tree.configuration(node)));
+    const Eigen::Vector3d d = gcp - world_T_object_.translation();
+    const double r = d.norm();
+    if (!(r < settings_.binning_radius) || r == 0.0) return;
+    const Eigen::Vector3d dir = world_T_object_.linear().transpose() * (d / r);
+    std::size_t best = 0;
+    double best_dot = -2.0;
+    for (std::size_t b = 0; b < bins_.size(); ++b) {
+      const double c = bins_[b].dot(dir);
+      if (c > best_dot) {
+        best_dot = c;
+        best = b;
+      }
+    }
+    members_[best].push_back(node);
+    ++st.binned_nodes;
+  }
+
+  std::size_t closest_point(const Eigen::Vector3d& x) const {
+    std::size_t best = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t p = 0; p < world_points_.size(); ++p) {
+      const double d2 = (world_points_[p] - x).squaredNorm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = p;
+      }
+    }
+    return best;
+  }
+
+  bool grasp_extension(TreeType& tree, Core& core, Clock& clock, const std::vector<F>& open,
+                       Rng& rng, Result& result, const StopCondition& stop) {
+    GraspRrtStatistics& st = result.statistics;
+    ++st.grasp_extensions;
+    std::size_t bin = bins_.size();
+    for (std::size_t b = 0; b < bins_.size(); ++b)
+      if (!members_[b].empty() && (bin == bins_.size() || uses_[b] < uses_[bin])) bin = b;
+    ++uses_[bin];
+    std::size_t node = members_[bin][uniform_index(rng, members_[bin].size())];
+    Q q = tree.configuration(node);
+    for (std::size_t step = 0; step < settings_.max_approach_steps; ++step) {
+      if (stop.should_stop(st.iterations)) return false;
+      Eigen::Isometry3d world_T_hand;
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = jacobian_at(q, world_T_hand);
+      const Eigen::Vector3d gcp = gcp_world(world_T_hand);
+      const Eigen::Vector3d target = world_points_[closest_point(gcp)];
+      Eigen::Vector3d dx = target - gcp;
+      const double distance = dx.norm();
+      if (distance < settings_.stop_distance) break;
+      const Eigen::Vector3d approach =
+          world_T_hand.linear() * Eigen::Vector3d(hand_.approach_axis());
+      const Eigen::Vector3d aim = dx / distance;
+      Eigen::Vector3d axis = approach.cross(aim);
+      const double angle = std::atan2(axis.norm(), approach.dot(aim));
+      Eigen::Vector3d w = Eigen::Vector3d::Zero();
+      if (axis.norm() > 1e-12) w = axis.normalized() * std::min(angle, settings_.max_step_rotation);
+      if (distance > settings_.max_step_translation)
+        dx *= settings_.max_step_translation / distance;
+      // The Jacobian is for the hand frame origin; the GCP moves by v + w x (gcp - origin).
+      Eigen::Matrix<double, 6, 1> twist;
+      twist.head<3>() = dx - w.cross(gcp - world_T_hand.translation());
+      twist.tail<3>() = w;
+      const Eigen::Matrix<double, 6, 6> jjt =
+          jac * jac.transpose() + settings_.damping * Eigen::Matrix<double, 6, 6>::Identity();
+      const Q dq = jac.transpose() * jjt.ldlt().solve(twist);
+      const Q next = q + dq;
+      ++st.approach_steps;
+      if (!core.in_bounds(next) || !clock.is_valid_motion(q, next)) break;
+      node = tree.add(next, node);
+      bin_node(tree, node, st);
+      q = next;
+    }
+    // Close the hand where the approach stopped.
+    const auto t0 = std::chrono::steady_clock::now();
+    const Eigen::Isometry3d world_T_hand = arm_.tool_pose(q);
+    const ClosedHand<F> closed =
+        closer_.close(world_T_hand.inverse() * world_T_object_, std::span<const F>(open));
+    st.seconds_closing +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++st.grasps_closed;
+    if (closed.contacts < settings_.min_contacts || !closed.force_closure ||
+        closed.epsilon < settings_.min_epsilon) {
+      ++st.grasps_low_quality;
+      return false;
+    }
+    if (!clock.is_valid_grasp(q, std::span<const F>(closed.joints))) {
+      ++st.grasps_colliding;
+      return false;
+    }
+    result.path = tree.path_from_root(node);
+    result.grasp_fingers = closed.joints;
+    result.contacts = closed.contacts;
+    result.epsilon = closed.epsilon;
+    result.world_T_hand = world_T_hand;
+    for (std::size_t k = 1; k <= settings_.closing_steps; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(settings_.closing_steps);
+      std::vector<F> fingers(open.size());
+      for (std::size_t i = 0; i < open.size(); ++i)
+        fingers[i] = open[i] + t * (closed.joints[i] - open[i]);
+      result.closing.push_back(std::move(fingers));
+    }
+    return true;
+  }
+
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_at(const Q& q, Eigen::Isometry3d& pose) const {
+    if constexpr (requires(Eigen::Matrix<double, 6, Q::RowsAtCompileTime> & j) {
+                    arm_.pose_and_jacobian(q, pose, j);
+                  }) {
+      Eigen::Matrix<double, 6, Q::RowsAtCompileTime> j;
+      arm_.pose_and_jacobian(q, pose, j);
+      return j;
+    } else {
+      pose = arm_.tool_pose(q);
+      return arm_.jacobian(q);
+    }
+  }
+
+  const Arm& arm_;
+  const H& hand_;
+  Checker& checker_;
+  const Pointshell& shell_;
+  Eigen::Isometry3d world_T_object_;
+  Settings settings_;
+  FingerCloser<H> closer_;
+  std::vector<Eigen::Vector3d> bins_;
+  std::vector<std::vector<std::size_t>> members_;
+  std::vector<std::size_t> uses_;
+  std::vector<Eigen::Vector3d> world_points_;
+  Eigen::Vector3d gcp_hand_;
+};
+
+}  // namespace igmp::baselines
