@@ -42,12 +42,30 @@ struct FingerWorkspaceSettings {
   double oversampling = 1.5;
   /// Upper bound on the samples per joint (keeps the build bounded for long or fast joints).
   std::size_t max_samples_per_joint = 400;
+  /// Distance from the hand's `fingertip()` point to the contact point along the force direction
+  /// [m]: the map stores contact = fingertip + offset * f. Negative (the default) means "the
+  /// hand's `fingertip_radius()` if it has one, else 0": for a hand whose fingertip() is the
+  /// centre of a fingertip sphere (the SpaceJustin model), the contact is on the pad surface.
+  double contact_offset = -1.0;
 };
+
+/// Distance from `fingertip()` to the contact point for `hand` under `settings` (see
+/// FingerWorkspaceSettings::contact_offset).
+template <Hand H>
+[[nodiscard]] double fingertip_contact_offset(const H& hand,
+                                              const FingerWorkspaceSettings& settings) {
+  if (settings.contact_offset >= 0.0) return settings.contact_offset;
+  if constexpr (requires { static_cast<double>(hand.fingertip_radius()); }) {
+    return static_cast<double>(hand.fingertip_radius());
+  } else {
+    return 0.0;
+  }
+}
 
 /// One occupied voxel of a finger workspace: the stored sample.
 template <class Joints>
 struct WorkspaceVoxel {
-  /// Fingertip (contact) position of the stored sample, finger base frame [m].
+  /// Contact position of the stored sample (fingertip() + contact offset * f), finger base frame.
   Eigen::Vector3d position;
   /// Unit ideal force direction f of the stored sample, finger base frame (thesis Fig. 3.5).
   Eigen::Vector3d force_direction;
@@ -88,6 +106,8 @@ class FingerWorkspace {
                                                std::to_string(hand.finger_count()) + " fingers");
     require_positive(settings.resolution, "settings.resolution");
     require_positive(settings.oversampling, "settings.oversampling");
+    require_finite(settings.contact_offset, "settings.contact_offset");
+    contact_offset_ = fingertip_contact_offset(hand, settings);
     if (settings.max_samples_per_joint == 0)
       throw InvalidArgumentError("settings.max_samples_per_joint", "must be >= 1, got 0");
     build(hand, settings);
@@ -97,6 +117,8 @@ class FingerWorkspace {
   [[nodiscard]] std::size_t finger() const noexcept { return finger_; }
   /// Voxel edge length [m].
   [[nodiscard]] double resolution() const noexcept { return resolution_; }
+  /// Contact offset used: voxel positions are fingertip() + contact_offset() * f [m].
+  [[nodiscard]] double contact_offset() const noexcept { return contact_offset_; }
   /// Number of occupied voxels.
   [[nodiscard]] std::size_t voxel_count() const noexcept { return voxels_.size(); }
   /// All occupied voxels (sorted by grid index: x fastest, then y, then z).
@@ -208,7 +230,10 @@ class FingerWorkspace {
                          : lower(kk) + (upper(kk) - lower(kk)) * static_cast<double>(counter[k]) /
                                            static_cast<double>(samples_per_joint_[k] - 1);
       }
-      const Eigen::Vector3d tip = hand.fingertip(finger_, joints);
+      Eigen::Vector3d force = hand.force_direction(finger_, joints);
+      const double norm = force.norm();
+      if (norm > 0.0 && std::isfinite(norm)) force /= norm;
+      const Eigen::Vector3d tip = hand.fingertip(finger_, joints) + contact_offset_ * force;
       // Far-off or non-finite fingertips would overflow the integer keys; a finger is never
       // kilometres long, so such samples are dropped as broken model output.
       if (tip.allFinite() && tip.cwiseAbs().maxCoeff() < 1e3) {
@@ -221,9 +246,6 @@ class FingerWorkspace {
         const double distance2 = (tip - center).squaredNorm();
         auto [it, inserted] = occupied.try_emplace(key);
         if (inserted || distance2 < it->second.distance2) {
-          Eigen::Vector3d force = hand.force_direction(finger_, joints);
-          const double norm = force.norm();
-          if (norm > 0.0 && std::isfinite(norm)) force /= norm;
           it->second = Candidate{key, distance2, Voxel{tip, force, joints}};
         }
       }
@@ -295,6 +317,13 @@ class FingerWorkspace {
             static_cast<std::int64_t>(std::floor(p.z() * inverse_resolution_))};
   }
 
+  [[nodiscard]] Eigen::Vector3d contact(const H& hand, const Joints& joints) const {
+    const Eigen::Vector3d force = hand.force_direction(finger_, joints);
+    const double norm = force.norm();
+    const Eigen::Vector3d tip = hand.fingertip(finger_, joints);
+    return norm > 0.0 ? Eigen::Vector3d(tip + (contact_offset_ / norm) * force) : tip;
+  }
+
   std::vector<double> max_joint_speeds(const H& hand, const Joints& lower,
                                        const Joints& upper) const {
     const auto dof = static_cast<std::size_t>(lower.size());
@@ -317,8 +346,7 @@ class FingerWorkspace {
         plus(kk) = std::min(upper(kk), joints(kk) + h);
         minus(kk) = std::max(lower(kk), joints(kk) - h);
         const double dq = plus(kk) - minus(kk);
-        const double v =
-            (hand.fingertip(finger_, plus) - hand.fingertip(finger_, minus)).norm() / dq;
+        const double v = (contact(hand, plus) - contact(hand, minus)).norm() / dq;
         if (std::isfinite(v)) speed[k] = std::max(speed[k], v);
       }
       std::size_t k = 0;
@@ -335,6 +363,7 @@ class FingerWorkspace {
 
   std::size_t finger_;
   double resolution_;
+  double contact_offset_ = 0.0;
   double inverse_resolution_ = 1.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d upper_ = Eigen::Vector3d::Zero();

@@ -1,0 +1,567 @@
+/// @file grasp_evaluator.hpp
+/// Goal validity for one hand pose: thesis Alg. 3 `validGoal` with the reachable ICRs of section
+/// 3.2. For object_T_hand it finds the points every finger reaches, a prototype force-closure
+/// grasp among them, the ICRs inside the reachable points, Q_ICR (eq. 3.1) against the minimum,
+/// and a collision-free finger configuration inside the regions; the result is a Grasp.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <random>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "igmp/core/concepts.hpp"
+#include "igmp/core/error.hpp"
+#include "igmp/core/random.hpp"
+#include "igmp/core/types.hpp"
+#include "igmp/geometry/pointshell.hpp"
+#include "igmp/grasp/detail/reach_min_norm.hpp"
+#include "igmp/grasp/detail/reach_point_grid.hpp"
+#include "igmp/grasp/finger_workspace.hpp"
+#include "igmp/grasp/grasp.hpp"
+#include "igmp/grasp/hand_collision.hpp"
+#include "igmp/grasp/icr.hpp"
+#include "igmp/grasp/quality.hpp"
+#include "igmp/grasp/reachable_points.hpp"
+#include "igmp/grasp/wrench.hpp"
+
+namespace igmp {
+
+/// Settings of GraspEvaluator (thesis Alg. 3 and section 3.2; defaults as in the thesis and the
+/// ICR codes where they exist).
+struct GraspEvaluatorSettings {
+  /// Contact model: friction 0.5, 8 cone edges, plus the normal wrench.
+  WrenchSettings wrench{};
+  /// Fraction qs of the prototype quality every grasp inside the ICRs keeps (section 3.2).
+  double qs = 0.5;
+  /// minICRquality of Alg. 3: the smallest accepted Q_ICR (eq. 3.1). 1 accepts any regions.
+  double min_icr_quality = 1.0;
+  /// Fewest fingers in contact. 3: two hard point contacts are never force closure (FACTS §4);
+  /// Alg. 3 itself asks for >= 2 regions, which only soft contacts would make sufficient.
+  std::size_t min_fingers = 3;
+  /// Most fingers in contact; when more fingers reach, those with the most reachable points win.
+  std::size_t max_fingers = 5;
+  /// Proposals the prototype search may evaluate (the start included); each costs one
+  /// minimum-norm-point run on the primitive wrenches (tens of microseconds), no hull.
+  std::size_t prototype_budget = 24;
+  /// Once the start or a proposal is force closure, the search stops after this many proposals
+  /// in a row that do not improve the objective.
+  std::size_t prototype_patience = 8;
+  /// Re-picks of contacts or parking postures the collision-free configuration search may spend.
+  std::size_t collision_budget = 32;
+  /// Reachability test (45 deg between f and -n).
+  ReachabilitySettings reachability{};
+  /// The hand's self-collision model (phalanx capsules, fingertip sphere, palm box).
+  HandCollisionSettings collision{};
+  /// Keep parked fingers (all their capsules) and the proximal and medial phalanges of contact
+  /// fingers off the object's points. The distal phalanx and fingertip of a contact finger are
+  /// exempt: they are what touches the object.
+  bool check_object_clearance = true;
+  /// Gap kept between those capsules and the object's points [m].
+  double object_clearance = 0.001;
+};
+
+/// Why an evaluation ended.
+enum class GraspEvaluation {
+  kValid,                         ///< A grasp was returned.
+  kTooFewReachingFingers,         ///< Fewer than min_fingers fingers reach any point.
+  kNoForceClosure,                ///< The prototype search found no force-closure grasp.
+  kLowIcrQuality,                 ///< Q_ICR < min_icr_quality.
+  kNoCollisionFreeConfiguration,  ///< No collision-free finger configuration within the budget.
+};
+
+/// Stable lower-case name, e.g. "valid", "no_force_closure".
+constexpr std::string_view to_string(GraspEvaluation outcome) noexcept {
+  switch (outcome) {
+    case GraspEvaluation::kValid:
+      return "valid";
+    case GraspEvaluation::kTooFewReachingFingers:
+      return "too_few_reaching_fingers";
+    case GraspEvaluation::kNoForceClosure:
+      return "no_force_closure";
+    case GraspEvaluation::kLowIcrQuality:
+      return "low_icr_quality";
+    case GraspEvaluation::kNoCollisionFreeConfiguration:
+      return "no_collision_free_configuration";
+  }
+  return "unknown";
+}
+
+/// What the last evaluation did (statistics and the feedback the samplers need).
+struct GraspEvaluationReport {
+  /// Outcome of the evaluation.
+  GraspEvaluation outcome = GraspEvaluation::kTooFewReachingFingers;
+  /// Fingers with at least one reachable point (PCA feedback: ">= 2 fingers reach", 4.1.1).
+  std::size_t reaching_fingers = 0;
+  /// Fingers used for the prototype (min(reaching, max_fingers)).
+  std::size_t active_fingers = 0;
+  /// Proposals scored by the prototype search (minimum-norm-point runs).
+  std::size_t search_evaluations = 0;
+  /// 6-D hull computations (the ICR step's prototype hull, plus one for the final contacts when
+  /// the collision search moved them).
+  std::size_t hull_evaluations = 0;
+  /// Whether the prototype search ended inside (force closure by the minimum-norm test).
+  bool prototype_inside = false;
+  /// Objective of the final prototype: -(net normal-wrench imbalance) when inside, else -(the
+  /// distance of the origin from the shrunk wrench hull); see GraspEvaluator.
+  double prototype_objective = -std::numeric_limits<double>::infinity();
+  /// Q_ICR of the regions (0 before the ICR step).
+  double icr_quality = 0.0;
+  /// Re-picks used by the collision-free configuration search.
+  std::size_t collision_repicks = 0;
+};
+
+/// Thesis Alg. 3 `validGoal` with reachable ICRs (section 3.2), for any igmp::Hand.
+///
+/// Steps of evaluate(object_T_hand, rng):
+/// 1. Reachable points per finger (ReachablePointQuery: workspace voxel + 45-degree test).
+///    Fewer than min_fingers reaching fingers: nullopt (kTooFewReachingFingers).
+/// 2. Prototype search, bounded and quality-seeking, without hulls. The active fingers are the
+///    reaching ones (at most max_fingers, those with most reachable points first). Start: for each
+///    active finger the reachable point closest to the centroid of its reachable set (central
+///    points leave the most room for a region and sit away from the workspace rim). Score of a
+///    candidate: its primitive wrenches are shrunk by 0.1 % toward their centroid and Wolfe's
+///    minimum-norm-point algorithm gives the distance d of the origin from their hull; d = 0 means
+///    the origin lies inside the shrunk hull, hence strictly inside the real one (force closure;
+///    the shrink rejects grasps whose origin sits on the hull boundary). Candidates inside beat
+///    those outside; outside ones rank by -d (the search is guided toward force closure), inside
+///    ones by -B, B = |sum f_i|^2 + |sum tau_i|^2 the imbalance of unit inward normal forces
+///    (f_i = -n_i, tau_i = (p_i - ref) x f_i / lambda): balanced, opposing normals give large
+///    epsilon quality, and B costs nothing next to a 6-D hull (one hull of five contacts costs
+///    milliseconds, the whole search of 24 proposals about as much as one hull). Then randomised
+///    first-improvement hill climbing with the caller's rng: pick an active finger uniformly,
+///    propose a uniformly drawn reachable point of it, keep it when the score improves. Stops after
+///    prototype_budget scored proposals, or after prototype_patience non-improving proposals in a
+///    row once inside. Not inside at the end: nullopt (kNoForceClosure).
+/// 3. ICRs grown from the prototype inside each finger's reachable points (IcrComputer, qs);
+///    Q_ICR = product of region sizes (eq. 3.1); below min_icr_quality: nullopt (kLowIcrQuality).
+/// 4. Collision-free finger configuration: contact fingers start at the prototype points with the
+///    joints of their workspace voxels (the IK look-up table), fingers without a region are parked
+///    at the first collision-free posture out of {open_joints() if the hand has it, straight
+///    (lower limits, first joint centred), curled (upper limits, first joint centred), lower
+///    limits, upper limits, mid range}. While a finger hits the palm, another finger or (with
+///    check_object_clearance) the object, the offending contact finger moves to a uniformly drawn
+///    other point of its region (a parked one to its next posture), up to collision_budget times;
+///    then nullopt (kNoCollisionFreeConfiguration). Any point choice inside the regions is force
+///    closure with quality >= qs Q, so re-picking never loses force closure.
+///
+/// Keeps pointers to the hand, the workspaces and the pointshell (they must outlive it) and
+/// reusable buffers, so evaluate() is not const: use one evaluator per thread.
+template <Hand H>
+class GraspEvaluator {
+ public:
+  /// The settings type.
+  using Settings = GraspEvaluatorSettings;
+  /// The finger joints type.
+  using Joints = typename H::FingerJoints;
+  static_assert(Joints::RowsAtCompileTime == 3,
+                "Grasp stores three actuated joints per finger (Grasp::Finger::joints)");
+
+  /// Validates the settings: qs in (0, 1]; min_icr_quality finite and >= 0; 1 <= min_fingers <=
+  /// max_fingers; budgets >= 1; object_clearance finite and >= 0; the wrench, reachability and
+  /// collision settings; and that the workspaces were built for a hand with as many fingers.
+  GraspEvaluator(const H& hand, const FingerWorkspaces<H>& workspaces, const Pointshell& shell,
+                 const Settings& settings = {})
+      : hand_(&hand),
+        workspaces_(&workspaces),
+        shell_(&shell),
+        settings_(validated(settings)),
+        query_(workspaces, shell.points(), shell.normals(), settings.reachability),
+        collision_(hand, settings.collision),
+        analyzer_(settings.wrench),
+        icr_(IcrSettings{settings.wrench, settings.qs}) {
+    if (workspaces.finger_count() != static_cast<std::size_t>(hand.finger_count()))
+      throw InvalidArgumentError("workspaces", "has " + std::to_string(workspaces.finger_count()) +
+                                                   " fingers but the hand has " +
+                                                   std::to_string(hand.finger_count()));
+    const std::size_t n = workspaces.finger_count();
+    // Cell size of the object-point grid: about two point spacings, at least 5 mm, and no more
+    // than 64 cells along the object's longest side.
+    Eigen::AlignedBox3d box;
+    for (const auto& p : shell.points()) box.extend(p);
+    const double cell = std::max({0.005, box.diagonal().maxCoeff() / 64.0, 1e-6});
+    object_grid_ = detail::ReachPointGrid(shell.points(), cell);
+    parking_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Joints lo = hand.finger_lower_limits(i), hi = hand.finger_upper_limits(i);
+      const Joints mid = 0.5 * (lo + hi);
+      if constexpr (HandWithOpenPosture<H>) parking_[i].push_back(Joints(hand.open_joints(i)));
+      Joints straight = lo, curled = hi;  // first joint (abduction) centred
+      straight(0) = curled(0) = mid(0);
+      parking_[i].push_back(straight);
+      parking_[i].push_back(curled);
+      parking_[i].push_back(lo);
+      parking_[i].push_back(hi);
+      parking_[i].push_back(mid);
+    }
+    candidates_.resize(n);
+    shapes_.resize(n);
+  }
+
+  /// The settings in use.
+  [[nodiscard]] const Settings& settings() const noexcept { return settings_; }
+  /// The reachable-point query (owns a copy of the pointshell's points and normals).
+  [[nodiscard]] const ReachablePointQuery<H>& reachable_point_query() const noexcept {
+    return query_;
+  }
+  /// The hand collision model.
+  [[nodiscard]] const HandCollisionModel<H>& collision_model() const noexcept { return collision_; }
+  /// The pointshell evaluated.
+  [[nodiscard]] const Pointshell& pointshell() const noexcept { return *shell_; }
+  /// Report of the last evaluate().
+  [[nodiscard]] const GraspEvaluationReport& last_report() const noexcept { return report_; }
+  /// Reachable points of the last evaluate().
+  [[nodiscard]] const ReachablePoints& last_reachable_points() const noexcept { return reachable_; }
+
+  /// Number of fingers that reach at least one point at `object_T_hand` (cheap: each finger's
+  /// scan stops at its first reachable point). The feedback of the PCA sampler (section 4.1.1).
+  [[nodiscard]] std::size_t reaching_fingers(const Eigen::Isometry3d& object_T_hand) const {
+    return query_.count_reaching_fingers(object_T_hand);
+  }
+
+  /// Alg. 3 validGoal for `object_T_hand` (validated; throws InvalidArgumentError when not a
+  /// proper pose). Returns the grasp, or nullopt with the reason in last_report(). Same rng
+  /// state and inputs give the same result.
+  std::optional<Grasp> evaluate(const Eigen::Isometry3d& object_T_hand,
+                                std::uniform_random_bit_generator auto& rng) {
+    report_ = GraspEvaluationReport{};
+    query_.compute(object_T_hand, reachable_);  // validates the pose
+    const std::size_t n = workspaces_->finger_count();
+    report_.reaching_fingers = reachable_.reaching_fingers();
+    if (report_.reaching_fingers < settings_.min_fingers)
+      return fail(GraspEvaluation::kTooFewReachingFingers);
+
+    select_active_fingers();
+    report_.active_fingers = active_.size();
+    if (!prototype_search(rng)) return fail(GraspEvaluation::kNoForceClosure);
+
+    // ICRs inside the reachable points (section 3.2, "reachable ICRs").
+    const std::size_t m = active_.size();
+    for (std::size_t a = 0; a < m; ++a) {
+      std::vector<std::uint32_t>& list = candidates_[a];
+      list.clear();
+      for (const ReachablePoint& rp : reachable_.fingers[active_[a]]) list.push_back(rp.point);
+    }
+    ++report_.hull_evaluations;
+    const IcrStatus status =
+        icr_.compute(*shell_, std::span<const std::uint32_t>(current_.data(), m),
+                     std::span<const std::vector<std::uint32_t>>(candidates_.data(), m));
+    if (status != IcrStatus::kOk) return fail(GraspEvaluation::kNoForceClosure);
+    report_.icr_quality = icr_.icr_quality();
+    if (report_.icr_quality < settings_.min_icr_quality)
+      return fail(GraspEvaluation::kLowIcrQuality);
+
+    if (!find_collision_free_configuration(object_T_hand, rng))
+      return fail(GraspEvaluation::kNoCollisionFreeConfiguration);
+
+    Grasp grasp;
+    grasp.object_T_hand = object_T_hand;
+    grasp.fingers.resize(n);
+    for (std::size_t i = 0; i < n; ++i) grasp.fingers[i].joints = joints_[i];
+    for (std::size_t a = 0; a < m; ++a) {
+      Grasp::Finger& finger = grasp.fingers[active_[a]];
+      finger.in_contact = true;
+      finger.point = chosen_[a];
+      finger.contact_point = shell_->point(chosen_[a]);
+      finger.contact_normal = shell_->normal(chosen_[a]);
+      const auto region = icr_.region(a);
+      finger.region.assign(region.begin(), region.end());
+    }
+    if (std::equal(chosen_.begin(), chosen_.end(), current_.begin())) {
+      grasp.epsilon_quality = icr_.prototype_quality();
+    } else {
+      ++report_.hull_evaluations;
+      grasp.epsilon_quality =
+          analyzer_.evaluate(*shell_, std::span<const std::uint32_t>(chosen_.data(), m)).epsilon;
+    }
+    grasp.prototype_quality = icr_.prototype_quality();
+    grasp.icr_quality = report_.icr_quality;
+    report_.outcome = GraspEvaluation::kValid;
+    return grasp;
+  }
+
+ private:
+  static Settings validated(const Settings& s) {
+    validate(s.wrench);
+    require_positive(s.qs, "settings.qs");
+    if (s.qs > 1.0)
+      throw InvalidArgumentError("settings.qs", "must be <= 1, got " + std::to_string(s.qs));
+    require_finite(s.min_icr_quality, "settings.min_icr_quality");
+    if (s.min_icr_quality < 0.0)
+      throw InvalidArgumentError("settings.min_icr_quality",
+                                 "must be >= 0, got " + std::to_string(s.min_icr_quality));
+    if (s.min_fingers < 1)
+      throw InvalidArgumentError("settings.min_fingers", "must be >= 1, got 0");
+    if (s.max_fingers < s.min_fingers)
+      throw InvalidArgumentError("settings.max_fingers",
+                                 "must be >= min_fingers (" + std::to_string(s.min_fingers) +
+                                     "), got " + std::to_string(s.max_fingers));
+    if (s.prototype_budget < 1)
+      throw InvalidArgumentError("settings.prototype_budget", "must be >= 1, got 0");
+    if (s.collision_budget < 1)
+      throw InvalidArgumentError("settings.collision_budget", "must be >= 1, got 0");
+    require_finite(s.object_clearance, "settings.object_clearance");
+    if (s.object_clearance < 0.0)
+      throw InvalidArgumentError("settings.object_clearance",
+                                 "must be >= 0, got " + std::to_string(s.object_clearance));
+    return s;
+  }
+
+  std::nullopt_t fail(GraspEvaluation outcome) {
+    report_.outcome = outcome;
+    return std::nullopt;
+  }
+
+  void select_active_fingers() {
+    active_.clear();
+    for (std::size_t i = 0; i < reachable_.fingers.size(); ++i)
+      if (!reachable_.fingers[i].empty()) active_.push_back(i);
+    if (active_.size() > settings_.max_fingers) {
+      std::stable_sort(active_.begin(), active_.end(), [&](std::size_t a, std::size_t b) {
+        return reachable_.fingers[a].size() > reachable_.fingers[b].size();
+      });
+      active_.resize(settings_.max_fingers);
+      std::sort(active_.begin(), active_.end());  // keep the hand's finger order
+    }
+  }
+
+  /// Score of a candidate prototype (step 2 of the class comment): {inside, value}.
+  struct Score {
+    bool inside = false;
+    double value = -std::numeric_limits<double>::infinity();
+    [[nodiscard]] bool better_than(const Score& o) const noexcept {
+      if (inside != o.inside) return inside;
+      return value > o.value;
+    }
+  };
+
+  Score score(std::span<const std::uint32_t> contacts) {
+    ++report_.search_evaluations;
+    const FrictionCone& cone = analyzer_.cone();
+    const auto per = static_cast<std::size_t>(cone.wrenches_per_contact());
+    wrenches_.resize(contacts.size() * per);
+    Wrench centroid = Wrench::Zero();
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d& ref = shell_->reference_point();
+    const double lambda = shell_->torque_length();
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      const ContactWrenches w = cone.primitive_wrenches(*shell_, contacts[c]);
+      for (std::size_t j = 0; j < per; ++j) {
+        wrenches_[c * per + j] = w.col(static_cast<Eigen::Index>(j));
+        centroid += wrenches_[c * per + j];
+      }
+      const Eigen::Vector3d f = -shell_->normal(contacts[c]);
+      force += f;
+      torque += (shell_->point(contacts[c]) - ref).cross(f) / lambda;
+    }
+    centroid /= static_cast<double>(wrenches_.size());
+    constexpr double kShrink = 1e-3;
+    for (Wrench& w : wrenches_) w = centroid + (1.0 - kShrink) * (w - centroid);
+    const detail::ReachMinNorm distance = detail::reach_min_norm_distance(wrenches_);
+    if (distance.converged && distance.distance == 0.0)
+      return {true, -(force.squaredNorm() + torque.squaredNorm())};
+    return {false, -distance.distance};
+  }
+
+  /// Step 2 of the class comment. Leaves the prototype in current_; true when inside.
+  bool prototype_search(std::uniform_random_bit_generator auto& rng) {
+    const std::size_t m = active_.size();
+    current_.resize(m);
+    for (std::size_t a = 0; a < m; ++a) {
+      const auto& points = reachable_.fingers[active_[a]];
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (const ReachablePoint& rp : points) centroid += shell_->point(rp.point);
+      centroid /= static_cast<double>(points.size());
+      double best = std::numeric_limits<double>::infinity();
+      for (const ReachablePoint& rp : points) {
+        const double d = (shell_->point(rp.point) - centroid).squaredNorm();
+        if (d < best) {
+          best = d;
+          current_[a] = rp.point;
+        }
+      }
+    }
+    Score value = score(current_);
+    std::size_t stale = 0;
+    trial_ = current_;
+    // Proposals that repeat the current point are not scored; the cap keeps the loop finite when
+    // every active finger reaches a single point.
+    const std::size_t max_proposals = 4 * settings_.prototype_budget;
+    for (std::size_t proposals = 0;
+         proposals < max_proposals && report_.search_evaluations < settings_.prototype_budget;
+         ++proposals) {
+      if (value.inside && stale >= settings_.prototype_patience) break;
+      const auto a = static_cast<std::size_t>(uniform_index(rng, m));
+      const auto& points = reachable_.fingers[active_[a]];
+      const std::uint32_t proposal = points[uniform_index(rng, points.size())].point;
+      if (proposal == current_[a]) {
+        ++stale;
+        continue;
+      }
+      trial_[a] = proposal;
+      const Score v = score(trial_);
+      if (v.better_than(value)) {
+        value = v;
+        current_[a] = proposal;
+        stale = 0;
+      } else {
+        trial_[a] = current_[a];
+        ++stale;
+      }
+    }
+    report_.prototype_inside = value.inside;
+    report_.prototype_objective = value.value;
+    return value.inside;
+  }
+
+  /// Voxel of `point` in the reachable list of `finger` (sorted by point), or kEmpty.
+  [[nodiscard]] std::uint32_t voxel_of(std::size_t finger, std::uint32_t point) const {
+    const auto& list = reachable_.fingers[finger];
+    const auto it =
+        std::lower_bound(list.begin(), list.end(), point,
+                         [](const ReachablePoint& rp, std::uint32_t p) { return rp.point < p; });
+    return it != list.end() && it->point == point ? it->voxel : FingerWorkspace<H>::kEmpty;
+  }
+
+  /// True when the capsules [first, count) of `shape` (hand frame) stay off the object.
+  [[nodiscard]] bool clear_of_object(const FingerShape& shape, std::size_t first, std::size_t count,
+                                     const Eigen::Isometry3d& object_T_hand) const {
+    if (!settings_.check_object_clearance) return true;
+    for (std::size_t c = first; c < count; ++c) {
+      const HandCapsule& capsule = shape.capsules[c];
+      if (object_grid_.any_within(object_T_hand * capsule.a, object_T_hand * capsule.b,
+                                  capsule.radius + settings_.object_clearance))
+        return false;
+    }
+    return true;
+  }
+
+  /// Step 4 of the class comment. Fills chosen_ (contacts of the active fingers) and joints_.
+  bool find_collision_free_configuration(const Eigen::Isometry3d& object_T_hand,
+                                         std::uniform_random_bit_generator auto& rng) {
+    const std::size_t n = workspaces_->finger_count();
+    const std::size_t m = active_.size();
+    chosen_.assign(current_.begin(), current_.end());
+    joints_.resize(n);
+    slot_of_.assign(n, kParked);
+    posture_.assign(n, 0);
+    for (std::size_t a = 0; a < m; ++a) slot_of_[active_[a]] = a;
+    for (std::size_t i = 0; i < n; ++i) update_finger(i);
+
+    // Contact fingers: which capsules must stay off the object (proximal and medial).
+    const std::size_t contact_checked = 2;
+    std::size_t repicks = 0;
+    while (true) {
+      // Find the first violation in a fixed order: per finger (palm, object), then pairs.
+      std::size_t culprit = kParked, other = kParked;
+      for (std::size_t i = 0; i < n && culprit == kParked; ++i) {
+        const FingerShape& s = shapes_[i];
+        const bool parked = slot_of_[i] == kParked;
+        const std::size_t checked = parked ? s.count : std::min(contact_checked, s.count);
+        if (collision_.hits_palm(s) || !clear_of_object(s, 0, checked, object_T_hand)) culprit = i;
+      }
+      for (std::size_t i = 0; i < n && culprit == kParked; ++i)
+        for (std::size_t k = i + 1; k < n && culprit == kParked; ++k)
+          if (collision_.collide(shapes_[i], shapes_[k])) {
+            culprit = i;
+            other = k;
+          }
+      if (culprit == kParked) break;  // collision-free
+      if (repicks >= settings_.collision_budget) {
+        report_.collision_repicks = repicks;
+        return false;
+      }
+      ++repicks;
+      // Prefer moving a parked finger (cheap, keeps the contacts), then a contact finger with a
+      // region of more than one point; between two contact fingers pick one at random.
+      std::size_t move = culprit;
+      if (other != kParked) {
+        const bool culprit_parked = slot_of_[culprit] == kParked;
+        const bool other_parked = slot_of_[other] == kParked;
+        if (other_parked && !culprit_parked) {
+          move = other;
+        } else if (!culprit_parked && !other_parked) {
+          const bool culprit_movable = icr_.region(slot_of_[culprit]).size() > 1;
+          const bool other_movable = icr_.region(slot_of_[other]).size() > 1;
+          if (culprit_movable && other_movable)
+            move = uniform_index(rng, 2) == 0 ? culprit : other;
+          else if (other_movable)
+            move = other;
+        } else if (culprit_parked && other_parked &&
+                   posture_[culprit] + 1 >= parking_[culprit].size()) {
+          move = other;
+        }
+      }
+      if (slot_of_[move] == kParked) {
+        if (posture_[move] + 1 >= parking_[move].size()) {
+          report_.collision_repicks = repicks;
+          return false;  // every parking posture of this finger collides
+        }
+        ++posture_[move];
+      } else {
+        const std::size_t a = slot_of_[move];
+        const auto region = icr_.region(a);
+        if (region.size() <= 1) {
+          report_.collision_repicks = repicks;
+          return false;
+        }
+        std::uint32_t pick = chosen_[a];
+        while (pick == chosen_[a]) pick = region[uniform_index(rng, region.size())];
+        chosen_[a] = pick;
+      }
+      update_finger(move);
+    }
+    report_.collision_repicks = repicks;
+    return true;
+  }
+
+  void update_finger(std::size_t i) {
+    const std::size_t a = slot_of_[i];
+    if (a == kParked) {
+      joints_[i] = parking_[i][posture_[i]];
+    } else {
+      const std::uint32_t voxel = voxel_of(i, chosen_[a]);
+      // Regions grow only inside the reachable points, so every region point has a voxel.
+      joints_[i] = (*workspaces_)[i].voxel(voxel).joints;
+    }
+    shapes_[i] = collision_.finger_shape(i, joints_[i]);
+  }
+
+  static constexpr std::size_t kParked = std::numeric_limits<std::size_t>::max();
+
+  const H* hand_;
+  const FingerWorkspaces<H>* workspaces_;
+  const Pointshell* shell_;
+  Settings settings_;
+  ReachablePointQuery<H> query_;
+  HandCollisionModel<H> collision_;
+  GraspAnalyzer analyzer_;
+  IcrComputer icr_;
+  detail::ReachPointGrid object_grid_;
+  std::vector<std::vector<Joints>> parking_;
+
+  // Per-evaluation buffers (capacity reused).
+  GraspEvaluationReport report_;
+  ReachablePoints reachable_;
+  std::vector<std::size_t> active_;
+  std::vector<std::uint32_t> current_, trial_, chosen_;
+  std::vector<Wrench> wrenches_;
+  std::vector<std::vector<std::uint32_t>> candidates_;
+  std::vector<Joints> joints_;
+  std::vector<std::size_t> slot_of_, posture_;
+  std::vector<FingerShape> shapes_;
+};
+
+}  // namespace igmp

@@ -1,0 +1,222 @@
+/// @file hand_collision.hpp
+/// A light self-collision model of a multi-fingered hand for choosing finger configurations inside
+/// the ICRs (thesis section 4.2.1: "a hand configuration for grasping the object must be found ...
+/// by exploring the potential FC grasps that the regions provide"). Each phalanx is a capsule, the
+/// fingertip a sphere, the palm a box; the tests are exact distances (Eigen only, no FCL), so one
+/// full five-finger check costs a few microseconds. The FCL checker in collision/ stays the
+/// authority for the arm and the scene.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "igmp/core/concepts.hpp"
+#include "igmp/core/error.hpp"
+#include "igmp/core/types.hpp"
+#include "igmp/grasp/detail/reach_distance.hpp"
+
+namespace igmp {
+
+/// A hand that also exposes its phalanx frames: `finger_link_poses(i, joints, out)` fills
+/// base_T_link for the proximal, medial and distal links of finger i (each link's origin at its
+/// joint). Then every phalanx becomes a capsule from its joint to the next joint (the distal one
+/// ends at the fingertip). Hands without it are modelled by one capsule from the finger base to
+/// the fingertip.
+template <class H>
+concept HandWithLinkPoses = Hand<H> &&
+    requires(const H& h, std::size_t i, const typename H::FingerJoints& joints,
+             std::array<Eigen::Isometry3d, 3>& out) {
+  h.finger_link_poses(i, joints, out);
+};
+
+/// A hand that states its fingertip sphere radius.
+template <class H>
+concept HandWithFingertipRadius = Hand<H> && requires(const H& h) {
+  { h.fingertip_radius() } -> std::convertible_to<double>;
+};
+
+/// A hand with an open (pre-shape) posture per finger, the first parking posture tried.
+template <class H>
+concept HandWithOpenPosture = Hand<H> && requires(const H& h, std::size_t i) {
+  { h.open_joints(i) } -> std::convertible_to<typename H::FingerJoints>;
+};
+
+/// Sizes of the hand's collision model.
+struct HandCollisionSettings {
+  /// Phalanx capsule radius [m]. [E] The DLR-HIT II phalanges are about 2 cm wide; 8 mm keeps
+  /// neighbouring straight fingers (about 2.7 cm apart) free of each other.
+  double link_radius = 0.008;
+  /// Fingertip sphere radius [m], used when the hand has no `fingertip_radius()`.
+  double fingertip_radius = 0.01;
+  /// Gap that must remain between two bodies for them to count as apart [m].
+  double clearance = 0.0005;
+  /// Whether the palm box below is part of the model.
+  bool has_palm = false;
+  /// Palm box pose in the hand frame (box centre and axes).
+  Eigen::Isometry3d hand_T_palm = Eigen::Isometry3d::Identity();
+  /// Palm box half extents along its own axes [m].
+  Eigen::Vector3d palm_half_extents = Eigen::Vector3d::Zero();
+};
+
+/// Capsule (segment [a, b] swept by a sphere), hand frame; a == b is a sphere.
+struct HandCapsule {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+/// The collision shape of one finger at one joint configuration, hand frame: its phalanx capsules
+/// from the base outward, then the fingertip sphere.
+struct FingerShape {
+  /// Largest number of capsules of one finger (3 phalanges + fingertip sphere).
+  static constexpr std::size_t kMaxCapsules = 4;
+  std::array<HandCapsule, kMaxCapsules> capsules{};
+  /// Capsules in use.
+  std::size_t count = 0;
+  /// Leading capsules that are attached to the palm and therefore exempt from the palm test (the
+  /// proximal phalanx, which starts on the palm).
+  std::size_t palm_exempt = 0;
+};
+
+/// Self-collision model of a hand: finger-finger and finger-palm (thesis section 4.2.1). Keeps a
+/// pointer to the hand, which must outlive it. Immutable: `const` use is thread-safe.
+template <Hand H>
+class HandCollisionModel {
+ public:
+  /// The finger joints type.
+  using Joints = typename H::FingerJoints;
+
+  /// Validates the sizes: radii and clearance finite and >= 0 (fingertip radius > 0), palm pose
+  /// valid and half extents > 0 when `has_palm`.
+  explicit HandCollisionModel(const H& hand, const HandCollisionSettings& settings = {})
+      : hand_(&hand), settings_(settings) {
+    require_finite(settings.link_radius, "settings.link_radius");
+    if (settings.link_radius < 0.0)
+      throw InvalidArgumentError("settings.link_radius",
+                                 "must be >= 0, got " + std::to_string(settings.link_radius));
+    require_finite(settings.clearance, "settings.clearance");
+    if (settings.clearance < 0.0)
+      throw InvalidArgumentError("settings.clearance",
+                                 "must be >= 0, got " + std::to_string(settings.clearance));
+    if constexpr (HandWithFingertipRadius<H>) {
+      tip_radius_ = static_cast<double>(hand.fingertip_radius());
+      require_positive(tip_radius_, "hand.fingertip_radius()");
+    } else {
+      require_positive(settings.fingertip_radius, "settings.fingertip_radius");
+      tip_radius_ = settings.fingertip_radius;
+    }
+    if (settings.has_palm) {
+      require_valid_pose(settings.hand_T_palm, "settings.hand_T_palm");
+      require_finite(settings.palm_half_extents, "settings.palm_half_extents");
+      if (!(settings.palm_half_extents.array() > 0.0).all())
+        throw InvalidArgumentError(
+            "settings.palm_half_extents",
+            "must be > 0, got " + detail::format_values(settings.palm_half_extents));
+      palm_T_hand_ = settings.hand_T_palm.inverse(Eigen::Isometry);
+    }
+    const auto n = static_cast<std::size_t>(hand.finger_count());
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Isometry3d mount = hand.finger_base(i);
+      require_valid_pose(mount, "hand.finger_base(" + std::to_string(i) + ")");
+    }
+  }
+
+  /// The settings in use.
+  [[nodiscard]] const HandCollisionSettings& settings() const noexcept { return settings_; }
+  /// Radius of the fingertip sphere [m].
+  [[nodiscard]] double fingertip_radius() const noexcept { return tip_radius_; }
+
+  /// Collision shape of finger `i` at `joints`, hand frame.
+  [[nodiscard]] FingerShape finger_shape(std::size_t i, const Joints& joints) const {
+    FingerShape shape;
+    const Eigen::Isometry3d mount = hand_->finger_base(i);
+    const Eigen::Vector3d tip = mount * Eigen::Vector3d(hand_->fingertip(i, joints));
+    const double r = settings_.link_radius;
+    if constexpr (HandWithLinkPoses<H>) {
+      std::array<Eigen::Isometry3d, 3> links;
+      hand_->finger_link_poses(i, joints, links);
+      const Eigen::Vector3d p0 = mount * links[0].translation();
+      const Eigen::Vector3d p1 = mount * links[1].translation();
+      const Eigen::Vector3d p2 = mount * links[2].translation();
+      shape.capsules[0] = {p0, p1, r};
+      shape.capsules[1] = {p1, p2, r};
+      shape.capsules[2] = {p2, tip, r};
+      shape.capsules[3] = {tip, tip, tip_radius_};
+      shape.count = 4;
+      shape.palm_exempt = 1;
+    } else {
+      shape.capsules[0] = {mount.translation(), tip, r};
+      shape.capsules[1] = {tip, tip, tip_radius_};
+      shape.count = 2;
+      shape.palm_exempt = 1;
+    }
+    return shape;
+  }
+
+  /// True when two finger shapes are closer than the clearance.
+  [[nodiscard]] bool collide(const FingerShape& a, const FingerShape& b) const noexcept {
+    for (std::size_t i = 0; i < a.count; ++i)
+      for (std::size_t j = 0; j < b.count; ++j) {
+        const HandCapsule& ca = a.capsules[i];
+        const HandCapsule& cb = b.capsules[j];
+        const double reach = ca.radius + cb.radius + settings_.clearance;
+        if (detail::reach_segment_segment_distance2(ca.a, ca.b, cb.a, cb.b) < reach * reach)
+          return true;
+      }
+    return false;
+  }
+
+  /// True when a non-exempt capsule of the finger is closer than the clearance to the palm box
+  /// (always false without a palm).
+  [[nodiscard]] bool hits_palm(const FingerShape& shape) const noexcept {
+    if (!settings_.has_palm) return false;
+    for (std::size_t i = shape.palm_exempt; i < shape.count; ++i) {
+      const HandCapsule& c = shape.capsules[i];
+      const double d = detail::reach_segment_box_distance(palm_T_hand_ * c.a, palm_T_hand_ * c.b,
+                                                          settings_.palm_half_extents);
+      if (d < c.radius + settings_.clearance) return true;
+    }
+    return false;
+  }
+
+  /// True when the hand with finger `joints` (one entry per finger) has no finger-finger and no
+  /// finger-palm collision. Throws InvalidArgumentError when the count is wrong.
+  [[nodiscard]] bool self_collision_free(std::span<const Joints> joints) const {
+    const auto n = static_cast<std::size_t>(hand_->finger_count());
+    if (joints.size() != n)
+      throw InvalidArgumentError("joints", "has " + std::to_string(joints.size()) +
+                                               " entries, expected " + std::to_string(n));
+    std::array<FingerShape, 8> small{};
+    std::vector<FingerShape> large;
+    std::span<FingerShape> shapes;
+    if (n <= small.size()) {
+      shapes = std::span<FingerShape>(small.data(), n);
+    } else {
+      large.resize(n);
+      shapes = large;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      shapes[i] = finger_shape(i, joints[i]);
+      if (hits_palm(shapes[i])) return false;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = i + 1; k < n; ++k)
+        if (collide(shapes[i], shapes[k])) return false;
+    return true;
+  }
+
+ private:
+  const H* hand_;
+  HandCollisionSettings settings_;
+  double tip_radius_ = 0.01;
+  Eigen::Isometry3d palm_T_hand_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace igmp
