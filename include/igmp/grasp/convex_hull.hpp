@@ -6,8 +6,9 @@
 ///
 /// Output facets are simplices (D vertices each, like Qhull's triangulated "Qt" output): a flat
 /// face with more than D points appears as several simplicial facets with (nearly) the same
-/// hyperplane. Points within the distance tolerance of the hull are treated as on it and are not
-/// vertices.
+/// hyperplane. A point within the distance tolerance of the current hull is not added; a point
+/// added earlier that ends up inside a flat face of the final hull may stay a vertex of that face's
+/// triangulation (the facets are still the hull's hyperplanes; Qhull would merge it away).
 ///
 /// Tolerance: with s = the largest absolute coordinate of the input, a point counts as outside a
 /// facet only when its signed distance exceeds tol = kRelativeTolerance * s (1e-11 s: about 5e4
@@ -133,23 +134,42 @@ class ConvexHull {
     std::uint32_t outside_head;       // first point of the outside (conflict) list
     std::uint32_t furthest;           // furthest outside point
     double furthest_distance;
-    std::uint32_t mark;  // iteration stamp of the visibility search
-    bool visible;        // valid when mark == current stamp
+    double apex_distance;  // distance of the current apex (valid when mark == stamp)
+    std::uint32_t mark;    // iteration stamp of the visibility search
+    bool visible;          // valid when mark == current stamp
     bool alive;
   };
 
   struct SubRidge {
-    std::array<std::uint32_t, D> key;  // sorted vertices (D - 1 used, rest kNone)
-    std::uint32_t facet;
+    std::uint64_t hash;
+    std::uint32_t facet;  // kNone = empty slot
     int slot;
-    bool operator<(const SubRidge& o) const { return key < o.key; }
   };
+
+  static std::uint64_t mix(std::uint64_t x) noexcept {  // splitmix64 finaliser
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+  }
+  // Whether a's vertices without a.v[ja] equal b's without b.v[jb] (both contain the apex).
+  static bool same_sub_ridge(const WorkFacet& a, int ja, const WorkFacet& b, int jb,
+                             std::uint32_t apex) noexcept {
+    for (int m = 0; m < D; ++m) {
+      if (m == ja || a.v[m] == apex) continue;
+      bool found = false;
+      for (int k = 0; k < D && !found; ++k) found = k != jb && b.v[k] == a.v[m];
+      if (!found) return false;
+    }
+    return true;
+  }
 
   [[nodiscard]] double distance(const WorkFacet& f, std::uint32_t p) const noexcept {
     return f.normal.dot(points_[p]) - f.offset;
   }
   bool initial_simplex(std::array<std::uint32_t, D + 1>& simplex);
   bool make_plane(WorkFacet& f) const;
+  bool plane_from_ridge(WorkFacet& n, const WorkFacet& f, const WorkFacet& g) const;
   std::uint32_t new_facet();
   void add_outside(std::uint32_t facet, std::uint32_t p, double dist);
   bool add_point(std::uint32_t apex_facet);
@@ -169,7 +189,7 @@ class ConvexHull {
   std::vector<std::uint32_t> visible_;
   std::vector<std::uint32_t> stack_;
   std::vector<std::uint32_t> created_;
-  std::vector<SubRidge> ridges_;
+  std::vector<SubRidge> table_;
 
   std::vector<Facet> facets_;
   std::vector<std::uint32_t> vertices_;
@@ -372,6 +392,32 @@ bool ConvexHull<D>::make_plane(WorkFacet& f) const {
 }
 
 template <int D>
+bool ConvexHull<D>::plane_from_ridge(WorkFacet& n, const WorkFacet& f, const WorkFacet& g) const {
+  // Both f's and g's normals are orthogonal to their common ridge, so the new facet's normal is
+  // their combination orthogonal to (p - ridge): d_f n_g - d_g n_f, with d the apex distances
+  // (d_f > 0 >= d_g, so both weights are >= 0 and the result faces outward). O(D) instead of an
+  // elimination; accepted only if the facet's vertices fit the plane to rounding, else the caller
+  // falls back to make_plane().
+  Point v = f.apex_distance * g.normal - g.apex_distance * f.normal;
+  const double norm = v.norm();
+  if (!(norm > 1e-3 * (f.apex_distance - g.apex_distance))) return false;
+  v /= norm;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0.0;
+  for (int k = 0; k < D; ++k) {
+    const double d = v.dot(points_[n.v[k]]);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    sum += d;
+  }
+  if (!(hi - lo <= 1e-3 * tolerance_)) return false;
+  const double b = sum / D;
+  if (!(v.dot(interior_) < b)) return false;
+  n.normal = v;
+  n.offset = b;
+  return true;
+}
+
+template <int D>
 std::uint32_t ConvexHull<D>::new_facet() {
   std::uint32_t id;
   if (!free_.empty()) {
@@ -385,6 +431,7 @@ std::uint32_t ConvexHull<D>::new_facet() {
   f.outside_head = kNone;
   f.furthest = kNone;
   f.furthest_distance = 0.0;
+  f.apex_distance = 0.0;
   f.mark = 0;
   f.visible = false;
   f.alive = true;
@@ -414,6 +461,7 @@ bool ConvexHull<D>::add_point(std::uint32_t apex_facet) {
   stack_.clear();
   pool_[apex_facet].mark = stamp_;
   pool_[apex_facet].visible = true;
+  pool_[apex_facet].apex_distance = pool_[apex_facet].furthest_distance;
   stack_.push_back(apex_facet);
   while (!stack_.empty()) {
     const std::uint32_t f = stack_.back();
@@ -424,7 +472,8 @@ bool ConvexHull<D>::add_point(std::uint32_t apex_facet) {
       WorkFacet& gf = pool_[g];
       if (gf.mark == stamp_) continue;
       gf.mark = stamp_;
-      gf.visible = distance(gf, p) > tolerance_;
+      gf.apex_distance = distance(gf, p);
+      gf.visible = gf.apex_distance > tolerance_;
       if (gf.visible) stack_.push_back(g);
     }
   }
@@ -434,7 +483,7 @@ bool ConvexHull<D>::add_point(std::uint32_t apex_facet) {
   for (const std::uint32_t f : visible_) {
     for (int i = 0; i < D; ++i) {
       const std::uint32_t g = pool_[f].nb[i];
-      if (pool_[g].visible && pool_[g].mark == stamp_) continue;
+      if (pool_[g].visible) continue;        // every neighbour of a visible facet was marked above
       const std::uint32_t nf = new_facet();  // may reallocate pool_: index, do not hold refs
       WorkFacet& n = pool_[nf];
       n.v = pool_[f].v;
@@ -443,7 +492,7 @@ bool ConvexHull<D>::add_point(std::uint32_t apex_facet) {
       n.nb[i] = g;
       n.mark = stamp_;
       n.visible = false;
-      if (!make_plane(n)) return false;
+      if (!plane_from_ridge(n, pool_[f], pool_[g]) && !make_plane(n)) return false;
       int back = -1;
       for (int j = 0; j < D; ++j)
         if (pool_[g].nb[j] == f) back = j;
@@ -453,30 +502,39 @@ bool ConvexHull<D>::add_point(std::uint32_t apex_facet) {
     }
   }
   if (created_.size() < static_cast<std::size_t>(D)) return false;
-  // Link new facets to each other across their sub-ridges (the ridges through p).
-  ridges_.clear();
+  // Link new facets to each other across their sub-ridges (the ridges through p), found with an
+  // open-addressing table keyed by an order-independent hash of the sub-ridge's other vertices.
+  std::size_t table_size = 16;
+  while (table_size < 2 * (D - 1) * created_.size()) table_size *= 2;
+  if (table_.size() < table_size) table_.resize(table_size);
+  std::fill(table_.begin(), table_.begin() + static_cast<std::ptrdiff_t>(table_size),
+            SubRidge{0, kNone, 0});
+  const std::uint64_t mask = table_size - 1;
+  std::size_t links = 0;
   for (const std::uint32_t nf : created_) {
-    const WorkFacet& n = pool_[nf];
+    std::uint64_t total = 0;
+    for (int m = 0; m < D; ++m) total += mix(pool_[nf].v[m]);
+    total -= mix(p);
     for (int j = 0; j < D; ++j) {
-      if (n.v[j] == p) continue;
-      SubRidge r;
-      r.key.fill(kNone);
-      int k = 0;
-      for (int m = 0; m < D; ++m)
-        if (m != j) r.key[k++] = n.v[m];
-      std::sort(r.key.begin(), r.key.begin() + (D - 1));
-      r.facet = nf;
-      r.slot = j;
-      ridges_.push_back(r);
+      if (pool_[nf].v[j] == p) continue;
+      const std::uint64_t h = total - mix(pool_[nf].v[j]);
+      for (std::uint64_t slot = h & mask;; slot = (slot + 1) & mask) {
+        SubRidge& e = table_[slot];
+        if (e.facet == kNone) {
+          e = SubRidge{h, nf, j};
+          break;
+        }
+        if (e.hash == h && same_sub_ridge(pool_[e.facet], e.slot, pool_[nf], j, p)) {
+          if (pool_[e.facet].nb[e.slot] != kNone) return false;  // a third facet on one sub-ridge
+          pool_[e.facet].nb[e.slot] = nf;
+          pool_[nf].nb[j] = e.facet;
+          ++links;
+          break;
+        }
+      }
     }
   }
-  std::sort(ridges_.begin(), ridges_.end());
-  for (std::size_t k = 0; k < ridges_.size(); k += 2) {
-    if (k + 1 >= ridges_.size() || ridges_[k].key != ridges_[k + 1].key) return false;
-    if (k + 2 < ridges_.size() && ridges_[k + 2].key == ridges_[k].key) return false;
-    pool_[ridges_[k].facet].nb[ridges_[k].slot] = ridges_[k + 1].facet;
-    pool_[ridges_[k + 1].facet].nb[ridges_[k + 1].slot] = ridges_[k].facet;
-  }
+  if (2 * links != static_cast<std::size_t>(D - 1) * created_.size()) return false;
   // Hand the outside points of the visible facets to the new facets; the rest are inside.
   for (const std::uint32_t f : visible_) {
     std::uint32_t q = pool_[f].outside_head;
