@@ -1,0 +1,712 @@
+/// @file thesis_tables.cpp
+/// The scenario benchmark of thesis chapter 6: runs Grasp-RRT, PCA-RRT, CAP-RRT and the sequential
+/// OMPL pipeline on the eight scene cells of Fig. 6.1 and prints Tables 6.1-6.4 (time to grasp,
+/// mean +- std, median, success), 6.5 (phase split of CAP-RRT, tabletop with obstacles, soda can),
+/// 6.6 (simple vs detailed collision geometry, cupboard, soda can, CAP-RRT) and the motion-core
+/// comparison (igmp::RrtConnect vs OMPL RRTConnect on the same start, goals and checker), with the
+/// thesis' numbers (FACTS.md §8) beside ours.
+///
+/// Usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST] [--csv FILE]
+///        [--markdown FILE] [--seed-base N] [--tables LIST] [--core-goals K]
+///   LIST is comma-separated; planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl; cells: the
+///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (default all).
+/// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
+/// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
+/// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
+/// the runs and not counted, as in the thesis.
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "baselines/finger_set_checker.hpp"
+#include "baselines/grasp_rrt.hpp"
+#include "baselines/ompl_bridge.hpp"
+#include "baselines/sequential.hpp"
+#include "igmp/models/spacejustin/planning.hpp"
+#include "igmp/planning/interpolating_motion_validator.hpp"
+#include "igmp/planning/rrt_connect.hpp"
+
+#ifndef IGMP_BUILD_TYPE
+#define IGMP_BUILD_TYPE "unknown"
+#endif
+
+namespace {
+
+using namespace igmp;
+using spacejustin::Arm;
+using spacejustin::GeometryDetail;
+using spacejustin::Hand;
+using spacejustin::SceneCell;
+using Q = Arm::Configuration;
+using F = Hand::FingerJoints;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// ---- options ---------------------------------------------------------------------------------
+
+struct Options {
+  int runs = 50;
+  double time_limit = 100.0;
+  std::vector<std::string> planners = {"grasp-rrt", "pca-rrt", "cap-rrt", "sequential-ompl"};
+  std::vector<SceneCell> cells;
+  std::string csv;
+  std::string markdown;
+  std::uint64_t seed_base = 1;
+  std::vector<std::string> tables = {"main", "phases", "geometry", "core"};
+  std::size_t core_goals = 5;
+};
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void usage() {
+  std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
+               "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
+               "                     [--tables main,phases,geometry,core] [--core-goals K]\n"
+               "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
+               "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";
+}
+
+bool has(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (const SceneCell& c : SceneCell::all()) o.cells.push_back(c);
+  auto value = [&](int& i) -> std::string {
+    if (i + 1 >= argc) throw std::runtime_error(std::string("missing value after ") + argv[i]);
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--runs") {
+      o.runs = std::stoi(value(i));
+      if (o.runs < 1) throw std::runtime_error("--runs must be >= 1");
+    } else if (a == "--time-limit") {
+      o.time_limit = std::stod(value(i));
+      if (!(o.time_limit > 0.0)) throw std::runtime_error("--time-limit must be > 0");
+    } else if (a == "--planners") {
+      o.planners = split(value(i));
+      for (const auto& p : o.planners)
+        if (!has({"grasp-rrt", "pca-rrt", "cap-rrt", "sequential-ompl"}, p))
+          throw std::runtime_error("unknown planner '" + p + "'");
+    } else if (a == "--cells") {
+      o.cells.clear();
+      for (const auto& name : split(value(i))) {
+        const auto cell = SceneCell::parse(name);
+        if (!cell) throw std::runtime_error("unknown cell '" + name + "'");
+        o.cells.push_back(*cell);
+      }
+    } else if (a == "--csv") {
+      o.csv = value(i);
+    } else if (a == "--markdown") {
+      o.markdown = value(i);
+    } else if (a == "--seed-base") {
+      o.seed_base = std::stoull(value(i));
+    } else if (a == "--tables") {
+      o.tables = split(value(i));
+      for (const auto& t : o.tables)
+        if (!has({"main", "phases", "geometry", "core"}, t))
+          throw std::runtime_error("unknown table '" + t + "'");
+    } else if (a == "--core-goals") {
+      o.core_goals = static_cast<std::size_t>(std::stoul(value(i)));
+      if (o.core_goals == 0) throw std::runtime_error("--core-goals must be >= 1");
+    } else if (a == "--help" || a == "-h") {
+      usage();
+      std::exit(0);
+    } else {
+      throw std::runtime_error("unknown option '" + a + "'");
+    }
+  }
+  return o;
+}
+
+// ---- machine ---------------------------------------------------------------------------------
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  return "unknown";
+}
+
+std::string machine_text() {
+  std::ostringstream m;
+  m << "CPU: " << cpu_model() << "; logical cores: " << std::thread::hardware_concurrency()
+    << "; compiler: "
+#if defined(__clang__)
+    << "clang " << __clang_version__
+#elif defined(__GNUC__)
+    << "gcc " << __VERSION__
+#else
+    << "unknown"
+#endif
+    << "; build type: " << IGMP_BUILD_TYPE
+#ifdef NDEBUG
+    << " (NDEBUG)"
+#else
+    << " (assertions on)"
+#endif
+    << "; OMPL " << OMPL_VERSION << "; single-threaded runs";
+  return m.str();
+}
+
+// ---- records and statistics ------------------------------------------------------------------
+
+struct Record {
+  std::string table;    // main, geometry, core
+  std::string planner;  // grasp-rrt, pca-rrt, cap-rrt, sequential-ompl, igmp-rrtconnect, ...
+  std::string cell;
+  std::string geometry;  // simple / detailed
+  int run = 0;
+  std::uint64_t seed = 0;
+  std::string status;
+  bool solved = false;
+  double seconds = 0.0;
+  std::array<double, kPhaseCount> phases{};  // collision, reachability, icr, ik, rest
+  std::size_t goals = 0;
+  std::uint64_t iterations = 0;
+  std::size_t waypoints = 0;
+  double quality = 0.0;  // epsilon of the final grasp (Grasp-RRT) or Q_ICR (ours)
+};
+
+struct Summary {
+  int runs = 0;
+  int solved = 0;
+  double mean = 0.0, stddev = 0.0, median = 0.0;
+};
+
+/// Time statistics over the solved runs (the thesis reports times of successful runs), success
+/// over all.
+Summary summarize(const std::vector<const Record*>& records) {
+  Summary s;
+  std::vector<double> t;
+  for (const Record* r : records) {
+    ++s.runs;
+    if (r->solved) {
+      ++s.solved;
+      t.push_back(r->seconds);
+    }
+  }
+  if (t.empty()) return s;
+  s.mean = std::accumulate(t.begin(), t.end(), 0.0) / static_cast<double>(t.size());
+  double var = 0.0;
+  for (double x : t) var += (x - s.mean) * (x - s.mean);
+  s.stddev = t.size() > 1 ? std::sqrt(var / static_cast<double>(t.size() - 1)) : 0.0;
+  std::sort(t.begin(), t.end());
+  const std::size_t n = t.size();
+  s.median = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+  return s;
+}
+
+std::vector<const Record*> select(const std::vector<Record>& all, const std::string& table,
+                                  const std::string& planner, const std::string& cell,
+                                  const std::string& geometry = "") {
+  std::vector<const Record*> out;
+  for (const Record& r : all)
+    if (r.table == table && r.planner == planner && r.cell == cell &&
+        (geometry.empty() || r.geometry == geometry))
+      out.push_back(&r);
+  return out;
+}
+
+std::string format_time(double seconds) {
+  std::ostringstream o;
+  if (seconds < 1e-3)
+    o << std::fixed << std::setprecision(1) << seconds * 1e6 << " us";
+  else if (seconds < 1.0)
+    o << std::fixed << std::setprecision(1) << seconds * 1e3 << " ms";
+  else
+    o << std::fixed << std::setprecision(2) << seconds << " s";
+  return o.str();
+}
+
+// ---- the runs --------------------------------------------------------------------------------
+
+/// Shared offline data and the per-run factories.
+class Bench {
+ public:
+  explicit Bench(const Options& options) : options_(options), context_(context_settings()) {
+    seed_ompl_once();
+  }
+
+  const spacejustin::PlanningContext& context() const { return context_; }
+
+  Record run_planner(const std::string& planner, SceneCell cell, GeometryDetail detail,
+                     std::uint64_t seed) {
+    Record r;
+    r.planner = planner;
+    r.cell = cell.name();
+    r.geometry = detail == GeometryDetail::kSimple ? "simple" : "detailed";
+    r.seed = seed;
+    if (planner == "pca-rrt" || planner == "cap-rrt")
+      return run_ours(r, planner, cell, detail, seed);
+    if (planner == "grasp-rrt") return run_grasp_rrt(r, cell, detail, seed);
+    return run_sequential(r, cell, detail, seed);
+  }
+
+  /// The motion-core comparison for one cell: a goal set found once (fixed seed), then `runs`
+  /// solves by each core with different seeds.
+  void run_core(SceneCell cell, std::vector<Record>& out, const std::function<void()>& tick) {
+    spacejustin::ProblemSettings ps = problem_settings(spacejustin::PlannerVariant::kCapRrt,
+                                                       GeometryDetail::kSimple, options_.seed_base);
+    spacejustin::PlanningProblem problem(context_, cell, ps);
+    auto& checker = problem.checker();
+    const Arm& arm = context_.robot().right_arm;
+    const Q start = arm.home();
+    const std::vector<F> open = spacejustin::start_fingers(context_.robot().hand);
+    std::vector<Q> goals = collect_goals(cell, options_.core_goals, 10.0);
+    fcl_backend::SpaceJustinChecker::FingerSet set;
+    for (std::size_t i = 0; i < set.size(); ++i) set[i] = open[i];
+    checker.set_finger_joints(set);
+    const double resolution = ps.collision.motion_resolution;
+    for (int run = 0; run < options_.runs; ++run) {
+      const std::uint64_t seed = options_.seed_base + static_cast<std::uint64_t>(run);
+      for (const char* core : {"igmp-rrtconnect", "ompl-rrtconnect"}) {
+        Record r;
+        r.table = "core";
+        r.planner = core;
+        r.cell = cell.name();
+        r.geometry = "simple";
+        r.run = run;
+        r.seed = seed;
+        r.goals = goals.size();
+        if (goals.empty()) {
+          r.status = "no_goals";
+        } else if (std::string(core) == "igmp-rrtconnect") {
+          const auto t0 = Clock::now();
+          InterpolatingMotionValidator<fcl_backend::SpaceJustinChecker, Q> motion(checker,
+                                                                                  resolution);
+          RrtConnect<Q, fcl_backend::SpaceJustinChecker, decltype(motion)> rrt(
+              arm.lower_limits(), arm.upper_limits(), checker, motion,
+              RrtConnectSettings{ps.planner.range});
+          Rng rng(seed);
+          const auto res =
+              rrt.solve(start, goals, StopCondition::time_limit(options_.time_limit), rng);
+          r.seconds = seconds_since(t0);
+          r.status = std::string(to_string(res.status));
+          r.solved = res.status == Status::kSolved;
+          r.iterations = res.iterations;
+          r.waypoints = res.path.size();
+        } else {
+          baselines::OmplRrtConnect<Q, fcl_backend::SpaceJustinChecker> ompl(
+              arm.lower_limits(), arm.upper_limits(), checker,
+              {ps.planner.range, resolution, baselines::OmplMotionChecking::kIgmpInterpolation});
+          const auto res = ompl.solve(start, goals, options_.time_limit);
+          r.seconds = res.seconds;
+          r.status = std::string(to_string(res.status));
+          r.solved = res.status == Status::kSolved;
+          r.waypoints = res.path.size();
+        }
+        out.push_back(r);
+        tick();
+      }
+    }
+  }
+
+ private:
+  static void seed_ompl_once() { baselines::seed_ompl_once(12345u); }
+
+  spacejustin::PlanningContext::Settings context_settings() const {
+    spacejustin::PlanningContext::Settings s;
+    s.load_capability_map = has(options_.planners, "cap-rrt") ||
+                            has(options_.planners, "sequential-ompl") ||
+                            has(options_.tables, "geometry") || has(options_.tables, "phases") ||
+                            has(options_.tables, "core");
+    s.capability_map_progress = [](double f) {
+      std::cerr << "\rbuilding the capability map: " << std::fixed << std::setprecision(0)
+                << 100.0 * f << " %" << std::flush;
+    };
+    return s;
+  }
+
+  static spacejustin::ProblemSettings problem_settings(spacejustin::PlannerVariant variant,
+                                                       GeometryDetail detail, std::uint64_t seed) {
+    spacejustin::ProblemSettings ps;
+    ps.variant = variant;
+    ps.collision.detail = detail;
+    ps.planner.seed = seed;
+    return ps;
+  }
+
+  Record& run_ours(Record& r, const std::string& planner, SceneCell cell, GeometryDetail detail,
+                   std::uint64_t seed) {
+    const auto t0 = Clock::now();
+    const auto variant = planner == "cap-rrt" ? spacejustin::PlannerVariant::kCapRrt
+                                              : spacejustin::PlannerVariant::kPcaRrt;
+    spacejustin::PlanningProblem problem(context_, cell, problem_settings(variant, detail, seed));
+    const double setup = seconds_since(t0);
+    const auto remaining = std::max(1e-3, options_.time_limit - setup);
+    const auto result = problem.solve(StopCondition::time_limit(remaining));
+    r.seconds = seconds_since(t0);
+    r.status = std::string(to_string(result.status));
+    r.solved = result.solved();
+    const auto& st = result.statistics;
+    for (std::size_t p = 0; p < kPhaseCount; ++p)
+      r.phases[p] = st.phases.seconds(static_cast<Phase>(p));
+    r.phases[static_cast<std::size_t>(Phase::kRest)] += setup;  // per-query set-up is "rest"
+    r.goals = st.goals_found;
+    r.iterations = st.iterations;
+    r.waypoints = result.path.size();
+    r.quality = result.solved() ? result.grasp.icr_quality : 0.0;
+    return r;
+  }
+
+  Record& run_grasp_rrt(Record& r, SceneCell cell, GeometryDetail detail, std::uint64_t seed) {
+    const auto t0 = Clock::now();
+    const spacejustin::Robot& robot = context_.robot();
+    const spacejustin::Scene scene = spacejustin::make_scene(cell);
+    fcl_backend::SpaceJustinChecker::Settings cs;
+    cs.detail = detail;
+    spacejustin::detail::PlanningChecker checker(robot, scene, cs);
+    const Pointshell shell = spacejustin::make_object_pointshell(scene.object);
+    baselines::GraspRrtSettings gs;
+    gs.seed = seed;
+    baselines::GraspRrt<Arm, Hand, spacejustin::detail::PlanningChecker> planner(
+        robot.right_arm, robot.hand, checker, shell, scene.world_T_object, gs);
+    const double setup = seconds_since(t0);
+    const auto result =
+        planner.solve(robot.right_arm.home(), spacejustin::start_fingers(robot.hand),
+                      StopCondition::time_limit(std::max(1e-3, options_.time_limit - setup)));
+    r.seconds = seconds_since(t0);
+    r.status = std::string(to_string(result.status));
+    r.solved = result.solved();
+    const auto& st = result.statistics;
+    r.phases[static_cast<std::size_t>(Phase::kCollision)] = st.seconds_collision;
+    r.phases[static_cast<std::size_t>(Phase::kIcr)] = st.seconds_closing;  // grasp scoring
+    r.phases[static_cast<std::size_t>(Phase::kRest)] =
+        std::max(0.0, r.seconds - st.seconds_collision - st.seconds_closing);
+    r.goals = result.solved() ? 1 : 0;
+    r.iterations = st.iterations;
+    r.waypoints = result.path.size();
+    r.quality = result.epsilon;
+    return r;
+  }
+
+  /// The CAP-RRT hand-position sampler for a cell, built as PlanningProblem builds it (the
+  /// capability map filtered once around the object, section 4.1.2).
+  auto make_cap_sampler(const spacejustin::PlanningProblem& problem) const {
+    const spacejustin::Scene& scene = problem.scene();
+    const auto& map = *context_.capability_map();
+    return CapabilitySampler<spacejustin::RightArmCapabilityMap>(
+        map, scene.world_T_object,
+        filter_goal_region(map, scene.world_T_object, 0.5 * scene.object_dimensions.size,
+                           problem.settings().capability_filter));
+  }
+
+  Record& run_sequential(Record& r, SceneCell cell, GeometryDetail detail, std::uint64_t seed) {
+    const auto t0 = Clock::now();
+    spacejustin::PlanningProblem problem(
+        context_, cell, problem_settings(spacejustin::PlannerVariant::kCapRrt, detail, seed));
+    baselines::FingerSetChecker checker(problem.checker());
+    auto sampler = make_cap_sampler(problem);
+    const spacejustin::Robot& robot = context_.robot();
+    baselines::GoalSearch search(robot.right_arm, context_.ik(), robot.hand, checker, sampler,
+                                 problem.evaluator(), problem.scene().world_T_object,
+                                 problem.settings().planner);
+    baselines::SequentialSettings ss;
+    ss.seed = seed;
+    ss.ompl.range = problem.settings().planner.range;
+    ss.ompl.resolution = problem.settings().collision.motion_resolution;
+    baselines::SequentialPipeline<decltype(search), Q, baselines::FingerSetChecker> pipeline(
+        search, checker, robot.right_arm.lower_limits(), robot.right_arm.upper_limits(), ss);
+    const double setup = seconds_since(t0);
+    const auto result =
+        pipeline.solve(robot.right_arm.home(), spacejustin::start_fingers(robot.hand),
+                       std::max(1e-3, options_.time_limit - setup));
+    r.seconds = seconds_since(t0);
+    r.status = std::string(to_string(result.status));
+    r.solved = result.solved();
+    for (std::size_t p = 0; p < kPhaseCount; ++p)
+      r.phases[p] = result.search.phases.seconds(static_cast<Phase>(p));
+    r.phases[static_cast<std::size_t>(Phase::kRest)] =
+        std::max(0.0, r.seconds - result.search.phases.measured_seconds());
+    r.goals = result.goals_found;
+    r.iterations = result.rounds;
+    r.waypoints = result.path.size();
+    r.quality = result.solved() ? result.grasp.icr_quality : 0.0;
+    return r;
+  }
+
+  /// Up to k goal configurations for a cell by the sequential pipeline's grasp search.
+  std::vector<Q> collect_goals(SceneCell cell, std::size_t k, double seconds) {
+    spacejustin::PlanningProblem problem(
+        context_, cell,
+        problem_settings(spacejustin::PlannerVariant::kCapRrt, GeometryDetail::kSimple,
+                         options_.seed_base));
+    baselines::FingerSetChecker checker(problem.checker());
+    auto sampler = make_cap_sampler(problem);
+    const spacejustin::Robot& robot = context_.robot();
+    baselines::GoalSearch search(robot.right_arm, context_.ik(), robot.hand, checker, sampler,
+                                 problem.evaluator(), problem.scene().world_T_object,
+                                 problem.settings().planner);
+    const Q start = robot.right_arm.home();
+    const std::vector<F> open = spacejustin::start_fingers(robot.hand);
+    Rng rng(options_.seed_base);
+    baselines::GoalSearchStatistics st;
+    std::vector<Q> goals;
+    const auto t0 = Clock::now();
+    while (goals.size() < k && seconds_since(t0) < seconds)
+      if (auto g = search.attempt(start, open, rng, st)) goals.push_back(g->arm);
+    return goals;
+  }
+
+  const Options& options_;
+  spacejustin::PlanningContext context_;
+};
+
+// ---- output ----------------------------------------------------------------------------------
+
+void write_csv(const std::string& path, const std::vector<Record>& records) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "table,planner,cell,geometry,run,seed,status,solved,seconds,collision_s,reachability_s,"
+         "icr_s,ik_s,rest_s,goals,iterations,waypoints,quality\n";
+  out << std::setprecision(9);
+  for (const Record& r : records) {
+    out << r.table << ',' << r.planner << ',' << r.cell << ',' << r.geometry << ',' << r.run << ','
+        << r.seed << ',' << r.status << ',' << (r.solved ? 1 : 0) << ',' << r.seconds;
+    for (double p : r.phases) out << ',' << p;
+    out << ',' << r.goals << ',' << r.iterations << ',' << r.waypoints << ',' << r.quality << '\n';
+  }
+}
+
+/// Thesis Tables 6.1-6.4 (FACTS.md §8): mean, std (s) and success (%) per cell and planner.
+struct ThesisEntry {
+  double mean, stddev, success;
+};
+std::optional<ThesisEntry> thesis_value(const std::string& planner, const std::string& cell) {
+  // cell order: tabletop-free, tabletop-obstacles, cupboard-free, cupboard-obstacles
+  static const std::map<std::string, std::array<ThesisEntry, 3>> table = {
+      {"tabletop-free-can", {{{15.32, 18.33, 100}, {13.20, 9.68, 100}, {5.58, 3.30, 100}}}},
+      {"tabletop-obstacles-can", {{{18.86, 20.87, 100}, {28.43, 17.57, 100}, {12.66, 8.93, 100}}}},
+      {"cupboard-free-can", {{{30.23, 25.96, 98}, {15.18, 11.08, 98}, {8.95, 7.49, 100}}}},
+      {"cupboard-obstacles-can", {{{38.88, 34.83, 86}, {26.34, 16.14, 96}, {23.79, 20.00, 98}}}},
+      {"tabletop-free-bottle", {{{32.99, 28.78, 94}, {11.59, 8.09, 100}, {6.37, 3.23, 100}}}},
+      {"tabletop-obstacles-bottle", {{{36.3, 33.29, 86}, {24.88, 20.80, 94}, {10.93, 6.06, 100}}}},
+      {"cupboard-free-bottle", {{{36.3, 33.29, 86}, {23.59, 22.20, 98}, {5.59, 2.83, 100}}}},
+      {"cupboard-obstacles-bottle", {{{37.95, 31.08, 90}, {34.3, 19.63, 96}, {11.09, 6.10, 100}}}},
+  };
+  const auto it = table.find(cell);
+  if (it == table.end()) return std::nullopt;
+  if (planner == "grasp-rrt") return it->second[0];
+  if (planner == "pca-rrt") return it->second[1];
+  if (planner == "cap-rrt") return it->second[2];
+  return std::nullopt;
+}
+
+std::string markdown(const Options& o, const std::vector<Record>& records,
+                     const std::string& machine, double wall_seconds) {
+  std::ostringstream md;
+  md << "# Thesis chapter 6 reproduced (thesis_tables)\n\n";
+  md << "Machine: " << machine << "\n\n";
+  md << "Runs per entry: " << o.runs << ", time limit " << o.time_limit << " s, seeds "
+     << o.seed_base << ".." << o.seed_base + static_cast<std::uint64_t>(o.runs) - 1
+     << "; benchmark wall time " << std::fixed << std::setprecision(0) << wall_seconds
+     << " s. Times are over the solved runs; success over all runs.\n\n";
+
+  if (has(o.tables, "main")) {
+    for (const char* object : {"can", "bottle"}) {
+      bool any = false;
+      for (const SceneCell& c : o.cells) any |= c.name().find(object) != std::string::npos;
+      if (!any) continue;
+      md << "## Tables 6."
+         << (std::string(object) == "can" ? "1/6.2 (soda can)" : "3/6.4 (shampoo bottle)")
+         << "\n\n| cell | planner | ours: mean +- std | median | success | thesis: mean +- std | "
+            "success | thesis mean / our mean |\n|---|---|---|---|---|---|---|---|\n";
+      for (const SceneCell& c : o.cells) {
+        if (c.name().find(object) == std::string::npos) continue;
+        for (const std::string& p : o.planners) {
+          const Summary s = summarize(select(records, "main", p, c.name(), "simple"));
+          if (s.runs == 0) continue;
+          md << "| " << c.name() << " | " << p << " | ";
+          if (s.solved > 0)
+            md << format_time(s.mean) << " +- " << format_time(s.stddev) << " | "
+               << format_time(s.median);
+          else
+            md << "- | -";
+          md << " | " << std::setprecision(0) << 100.0 * s.solved / s.runs << " % (" << s.solved
+             << "/" << s.runs << ") | ";
+          if (const auto t = thesis_value(p, c.name())) {
+            md << std::setprecision(2) << t->mean << " +- " << t->stddev << " s | "
+               << std::setprecision(0) << t->success << " % | ";
+            if (s.solved > 0)
+              md << std::setprecision(0) << t->mean / s.mean << "x";
+            else
+              md << "-";
+          } else {
+            md << "- | - | -";
+          }
+          md << " |\n";
+        }
+      }
+      md << "\n";
+    }
+  }
+
+  if (has(o.tables, "phases")) {
+    const auto rs = select(records, "main", "cap-rrt", "tabletop-obstacles-can", "simple");
+    std::array<double, kPhaseCount> sum{};
+    double total = 0.0;
+    int n = 0;
+    for (const Record* r : rs) {
+      if (!r->solved) continue;
+      ++n;
+      total += r->seconds;
+      for (std::size_t p = 0; p < kPhaseCount; ++p) sum[p] += r->phases[p];
+    }
+    md << "## Table 6.5: time split of CAP-RRT, tabletop with obstacles, soda can (mean of " << n
+       << " solved runs)\n\n| | total | collision | reachability | ICR | IK | rest "
+          "|\n|---|---|---|---|---|---|---|\n";
+    if (n > 0) {
+      md << "| ours | " << format_time(total / n);
+      for (std::size_t p = 0; p < kPhaseCount; ++p) md << " | " << format_time(sum[p] / n);
+      md << " |\n| ours % | 100 %";
+      for (std::size_t p = 0; p < kPhaseCount; ++p)
+        md << " | " << std::setprecision(1) << 100.0 * sum[p] / total << " %";
+      md << " |\n";
+    }
+    md << "| thesis | 12.15 s | 10.00 s | 0.54 s | 0.16 s | (in rest) | 1.46 s |\n"
+          "| thesis % | 100 % | 82.3 % | 4.4 % | 1.32 % | (in rest) | 12.02 % |\n\n";
+  }
+
+  if (has(o.tables, "geometry")) {
+    md << "## Table 6.6: simple vs detailed collision geometry, CAP-RRT, cupboard, soda can\n\n"
+          "| geometry | ours: mean +- std | median | success | thesis (OpenRAVE) "
+          "|\n|---|---|---|---|---|\n";
+    for (const char* g : {"simple", "detailed"}) {
+      const Summary s = summarize(select(records, "geometry", "cap-rrt", "cupboard-free-can", g));
+      if (s.runs == 0) continue;
+      md << "| " << g << " | " << format_time(s.mean) << " +- " << format_time(s.stddev) << " | "
+         << format_time(s.median) << " | " << std::setprecision(0) << 100.0 * s.solved / s.runs
+         << " % | " << (std::string(g) == "simple" ? "5.37 +- 2.89 s" : "6.73 +- 3.13 s") << " |\n";
+    }
+    md << "\n";
+  }
+
+  if (has(o.tables, "core")) {
+    md << "## Motion core: igmp::RrtConnect vs OMPL RRTConnect (same start, goal set, checker, "
+          "range, resolution)\n\n| cell | goals | igmp median | igmp success | OMPL median | OMPL "
+          "success | OMPL / igmp (medians) |\n|---|---|---|---|---|---|---|\n";
+    for (const SceneCell& c : o.cells) {
+      const auto a = select(records, "core", "igmp-rrtconnect", c.name());
+      const auto b = select(records, "core", "ompl-rrtconnect", c.name());
+      if (a.empty()) continue;
+      const Summary sa = summarize(a), sb = summarize(b);
+      md << "| " << c.name() << " | " << a.front()->goals << " | "
+         << (sa.solved ? format_time(sa.median) : "-") << " | " << sa.solved << "/" << sa.runs
+         << " | " << (sb.solved ? format_time(sb.median) : "-") << " | " << sb.solved << "/"
+         << sb.runs << " | ";
+      if (sa.solved && sb.solved)
+        md << std::setprecision(2) << sb.median / sa.median << "x";
+      else
+        md << "-";
+      md << " |\n";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options options = parse(argc, argv);
+    const std::string machine = machine_text();
+    std::cerr << machine << "\n";
+    const auto t0 = Clock::now();
+    Bench bench(options);
+    std::cerr << "\ncontext ready after " << format_time(seconds_since(t0)) << "\n";
+
+    std::vector<Record> records;
+    const bool geometry = has(options.tables, "geometry");
+    const bool core = has(options.tables, "core");
+    const std::size_t main_total =
+        has(options.tables, "main") ? options.cells.size() * options.planners.size() * options.runs
+                                    : 0;
+    const std::size_t total = main_total + (geometry ? 2 * options.runs : 0) +
+                              (core ? 2 * options.cells.size() * options.runs : 0);
+    std::size_t done = 0;
+    auto progress = [&](const Record& r) {
+      ++done;
+      std::cerr << "\r[" << done << "/" << total << "] " << std::fixed << std::setprecision(0)
+                << seconds_since(t0) << " s  " << r.planner << " " << r.cell << " " << r.geometry
+                << " run " << r.run << ": " << r.status << " " << format_time(r.seconds)
+                << "          " << std::flush;
+    };
+
+    if (has(options.tables, "main") || has(options.tables, "phases")) {
+      for (const SceneCell& cell : options.cells)
+        for (const std::string& planner : options.planners)
+          for (int run = 0; run < options.runs; ++run) {
+            Record r = bench.run_planner(planner, cell, GeometryDetail::kSimple,
+                                         options.seed_base + static_cast<std::uint64_t>(run));
+            r.table = "main";
+            r.run = run;
+            records.push_back(r);
+            progress(records.back());
+          }
+    }
+    if (geometry) {
+      const SceneCell cell = *SceneCell::parse("cupboard-free-can");
+      for (GeometryDetail d : {GeometryDetail::kSimple, GeometryDetail::kDetailed})
+        for (int run = 0; run < options.runs; ++run) {
+          Record r = bench.run_planner("cap-rrt", cell, d,
+                                       options.seed_base + static_cast<std::uint64_t>(run));
+          r.table = "geometry";
+          r.run = run;
+          records.push_back(r);
+          progress(records.back());
+        }
+    }
+    if (core)
+      for (const SceneCell& cell : options.cells)
+        bench.run_core(cell, records, [&] { progress(records.back()); });
+    std::cerr << "\n";
+
+    const double wall = seconds_since(t0);
+    const std::string md = markdown(options, records, machine, wall);
+    std::cout << md;
+    if (!options.csv.empty()) write_csv(options.csv, records);
+    if (!options.markdown.empty()) {
+      std::ofstream out(options.markdown);
+      if (!out) throw std::runtime_error("cannot write " + options.markdown);
+      out << md;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "thesis_tables: " << e.what() << "\n";
+    usage();
+    return 2;
+  }
+}
