@@ -2,19 +2,24 @@
 /// Nearest-neighbour structures for RRT trees (thesis Table 4.1: a *Tree* is a "nearest neighbours
 /// structure of motions"; DESIGN.md: must not become quadratic as trees grow to 1e4-1e5 nodes).
 ///
-/// Two models of igmp::NearestNeighbors, both Euclidean in C-space:
+/// Two models of igmp::NearestNeighbors, both exact and Euclidean in C-space:
 /// - KdTreeNearestNeighbors: an incremental bucket kd-tree, the default. Leaves hold up to
-///   kBucketSize points in structure-of-arrays lanes that are scanned with vectorised code; a full
-///   leaf splits at the median of its widest coordinate, so the cells follow the data (RRT nodes
-///   are far from uniform). Insertion order cannot degrade it: a scapegoat rule rebuilds the
-///   smallest unbalanced subtree whenever a leaf gets deeper than log_{1/alpha}(n), which bounds
-///   the depth (and the query recursion) at O(log n) with amortised O(log^2 n) insertion.
-/// - LinearNearestNeighbors: the same SoA lanes as one flat array, scanned entirely. It wins below
-///   a few hundred points and is the reference the kd-tree is benchmarked against.
-/// Why a kd-tree and not only a fast scan: measured on this machine (benchmarks/micro/
-/// bench_planning.cpp, 7-D), a blocked scan costs time linear in n per query, so an RRT with
-/// 1e5 nodes would spend O(n^2) in total; the kd-tree query grows far slower (see the README
-/// numbers). Queries allocate nothing (k-nearest and radius write into the caller's vector).
+///   kBucketSize points in structure-of-arrays lanes scanned with Eigen packet math; a full leaf
+///   splits at the median of its widest coordinate, so the cells follow the data (RRT nodes are
+///   far from uniform). Every node keeps the bounding box of its points, and the search prunes
+///   with box distances: RRT queries are uniform samples that often lie far outside the tree,
+///   where the unbounded kd cells would prune nothing (measured: 20x slower on a random-walk
+///   cloud at 1e5 points without the boxes). Insertion order cannot degrade it: a scapegoat rule
+///   rebuilds the deepest weight-unbalanced subtree whenever a leaf gets deeper than
+///   log_{1/alpha}(n), which bounds the depth (and the query recursion) at O(log n), with
+///   amortised O(log^2 n) insertion.
+/// - LinearNearestNeighbors: the same SoA lanes as one flat array, scanned entirely. It is as fast
+///   as the kd-tree up to about 1e3 points and the reference the kd-tree is benchmarked against.
+/// Why not only a fast scan: a scan is linear in n per query, so an RRT of 1e5 nodes would spend
+/// O(n^2) in total; on this machine (benchmarks/micro/bench_planning.cpp, 7-D uniform points) a
+/// kd-tree query at 1e5 points costs ~12 us against ~150 us for the SoA scan and ~165 us for a
+/// plain loop over std::vector. Queries allocate nothing (k-nearest and radius queries write into
+/// the caller's vector).
 #pragma once
 
 #include <Eigen/Core>
@@ -88,7 +93,7 @@ class LinearNearestNeighbors {
     if (radius < 0.0) throw InvalidArgumentError("radius", "must be >= 0");
     if (size_ == 0) return;
     detail::check_query(q, dimension_, size_);
-    detail::RadiusVisitor visitor{&out, radius * radius};
+    detail::RadiusVisitor visitor(&out, radius * radius);
     scan(q, visitor);
     visitor.finish();
   }
@@ -144,6 +149,7 @@ class KdTreeNearestNeighbors {
     std::size_t n = root_;
     while (!nodes_[n].leaf) {
       ++nodes_[n].size;
+      expand_box(n, q.data(), 1);
       path_.push_back(n);
       n = nodes_[n].child[q.coeff(nodes_[n].dim) < nodes_[n].split ? 0 : 1];
     }
@@ -161,8 +167,7 @@ class KdTreeNearestNeighbors {
   [[nodiscard]] Neighbor nearest_neighbor(const Q& q) const {
     detail::check_query(q, dimension_, size_);
     detail::NearestVisitor visitor;
-    Offsets offsets{};
-    search(root_, q, offsets, 0.0, visitor);
+    search_root(q, visitor);
     return visitor.best;
   }
 
@@ -172,8 +177,7 @@ class KdTreeNearestNeighbors {
     if (k == 0) return;
     detail::check_query(q, dimension_, size_);
     detail::KNearestVisitor visitor{&out, k};
-    Offsets offsets{};
-    search(root_, q, offsets, 0.0, visitor);
+    search_root(q, visitor);
     visitor.finish();
   }
 
@@ -185,9 +189,8 @@ class KdTreeNearestNeighbors {
     if (radius < 0.0) throw InvalidArgumentError("radius", "must be >= 0");
     if (size_ == 0) return;
     detail::check_query(q, dimension_, size_);
-    detail::RadiusVisitor visitor{&out, radius * radius};
-    Offsets offsets{};
-    search(root_, q, offsets, 0.0, visitor);
+    detail::RadiusVisitor visitor(&out, radius * radius);
+    search_root(q, visitor);
     visitor.finish();
   }
 
@@ -196,6 +199,7 @@ class KdTreeNearestNeighbors {
   /// Removes every point; a dynamic-size structure forgets its dimension.
   void clear() {
     nodes_.clear();
+    boxes_.clear();
     free_.clear();
     root_ = kNone;
     size_ = 0;
@@ -207,7 +211,7 @@ class KdTreeNearestNeighbors {
 
  private:
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-  using Offsets = std::array<double, detail::kOffsetCapacity<Q>>;
+  static constexpr std::size_t kStaticDim = detail::kStaticDimension<Q>;
 
   struct Node {
     bool leaf = true;
@@ -223,13 +227,59 @@ class KdTreeNearestNeighbors {
   };
 
   std::size_t new_node() {
+    std::size_t n;
     if (!free_.empty()) {
-      const std::size_t n = free_.back();
+      n = free_.back();
       free_.pop_back();
-      return n;
+    } else {
+      nodes_.emplace_back();
+      n = nodes_.size() - 1;
+      boxes_.resize(nodes_.size() * 2 * dimension_);
     }
-    nodes_.emplace_back();
-    return nodes_.size() - 1;
+    reset_box(n);
+    return n;
+  }
+
+  // Bounding box of the points below node n: lower corner at box(n), upper at box(n) + dimension_.
+  double* box(std::size_t n) { return boxes_.data() + n * 2 * dimension_; }
+  const double* box(std::size_t n) const { return boxes_.data() + n * 2 * dimension_; }
+  void reset_box(std::size_t n) {
+    double* b = box(n);
+    std::fill(b, b + dimension_, std::numeric_limits<double>::infinity());
+    std::fill(b + dimension_, b + 2 * dimension_, -std::numeric_limits<double>::infinity());
+  }
+  void expand_box(std::size_t n, const double* point, std::size_t point_stride) {
+    double* b = box(n);
+    for (std::size_t d = 0; d < dimension_; ++d) {
+      b[d] = std::min(b[d], point[d * point_stride]);
+      b[dimension_ + d] = std::max(b[dimension_ + d], point[d * point_stride]);
+    }
+  }
+  void unite_boxes(std::size_t n, std::size_t a, std::size_t c) {
+    double* b = box(n);
+    const double* ba = box(a);
+    const double* bc = box(c);
+    for (std::size_t d = 0; d < dimension_; ++d) {
+      b[d] = std::min(ba[d], bc[d]);
+      b[dimension_ + d] = std::max(ba[dimension_ + d], bc[dimension_ + d]);
+    }
+  }
+  /// Squared distance from q to the box of node n (0 inside), a lower bound of the distance that
+  /// scan_block computes for any point in the box (each term is monotone under rounding).
+  double box_distance(std::size_t n, const Q& q) const {
+    const std::size_t dims = kStaticDim == 0 ? dimension_ : kStaticDim;
+    const double* b = box(n);
+    double sum = 0.0;
+    for (std::size_t d = 0; d < dims; ++d) {
+      const double x = q.coeff(static_cast<Eigen::Index>(d));
+      const double below = b[d] - x;
+      const double above = x - b[dims + d];
+      const double gap = std::max(0.0, std::max(below, above));
+      sum += gap * gap;
+    }
+    // The tiny shrink keeps the bound below the scanned distances even if the compiler contracts
+    // one of the two computations into fused multiply-adds and the other not.
+    return sum * (1.0 - 1e-12);
   }
 
   std::size_t new_leaf(std::size_t capacity) {
@@ -246,6 +296,7 @@ class KdTreeNearestNeighbors {
     node.capacity = capacity;
     node.coords.assign(dimension_ * capacity, 0.0);
     node.ids.assign(capacity, 0);
+    reset_box(n);
   }
 
   /// Appends a point given by `dimension_` coordinates at `point` with coordinate stride
@@ -267,6 +318,7 @@ class KdTreeNearestNeighbors {
       node.coords[d * node.capacity + node.size] = point[d * point_stride];
     node.ids[node.size] = id;
     ++node.size;
+    expand_box(n, point, point_stride);
   }
 
   /// Splits leaf `n` at the median of its widest coordinate. Returns false (leaf kept) when all its
@@ -414,32 +466,34 @@ class KdTreeNearestNeighbors {
     }
     build(left, first, mid);
     build(right, mid, last);
+    unite_boxes(n, left, right);
   }
 
-  /// Depth-first search, near child first; `offsets[d]` is the distance from q to the current
-  /// cell along d and `lower_bound` their sum of squares (Arya & Mount's incremental distance), so
-  /// a far cell is visited only when it can hold something the visitor accepts.
   template <class Visitor>
-  void search(std::size_t n, const Q& q, Offsets& offsets, double lower_bound,
-              Visitor& visitor) const {
+  void search_root(const Q& q, Visitor& visitor) const {
+    if (box_distance(root_, q) < visitor.bound()) search(root_, q, visitor);
+  }
+
+  /// Depth-first search, the child whose bounding box is closer first; a child is entered only
+  /// while its box can hold a point the visitor takes. Tight boxes (rather than the unbounded
+  /// kd cells) matter for RRTs: early on the tree is small and the uniform samples lie far
+  /// outside it, where cell bounds prune nothing.
+  template <class Visitor>
+  void search(std::size_t n, const Q& q, Visitor& visitor) const {
     const Node& node = nodes_[n];
     if (node.leaf) {
-      detail::scan_block<detail::kStaticDimension<Q>>(
-          node.coords.data(), node.capacity, node.ids.data(), node.size, dimension_, q, visitor);
+      detail::scan_block<kStaticDim>(node.coords.data(), node.capacity, node.ids.data(), node.size,
+                                     dimension_, q, visitor);
       return;
     }
-    const double diff = q.coeff(node.dim) - node.split;
-    const bool below = diff < 0.0;
-    search(node.child[below ? 0 : 1], q, offsets, lower_bound, visitor);
-    const auto d = static_cast<std::size_t>(node.dim);
-    const double old = offsets[d];
-    const double far_bound = lower_bound - old * old + diff * diff;
-    // The small shrink keeps rounding in the incremental bound from pruning an exact tie.
-    if (visitor.accepts(far_bound * (1.0 - 1e-12))) {
-      offsets[d] = diff;
-      search(node.child[below ? 1 : 0], q, offsets, far_bound, visitor);
-      offsets[d] = old;
+    std::size_t first = node.child[0], second = node.child[1];
+    double first_distance = box_distance(first, q), second_distance = box_distance(second, q);
+    if (second_distance < first_distance) {
+      std::swap(first, second);
+      std::swap(first_distance, second_distance);
     }
+    if (first_distance < visitor.bound()) search(first, q, visitor);
+    if (second_distance < visitor.bound()) search(second, q, visitor);
   }
 
   std::size_t depth_below(std::size_t n) const {
@@ -449,6 +503,7 @@ class KdTreeNearestNeighbors {
   }
 
   std::vector<Node> nodes_;
+  std::vector<double> boxes_;  // 2 * dimension_ doubles per node, see box()
   std::vector<std::size_t> free_;
   std::size_t root_ = kNone;
   std::size_t size_ = 0;
