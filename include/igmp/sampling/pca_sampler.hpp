@@ -7,7 +7,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include "igmp/core/random.hpp"
 #include "igmp/core/types.hpp"
 #include "igmp/sampling/detail/pca_running_covariance.hpp"
+#include "igmp/sampling/detail/pca_symmetric_eigen.hpp"
 #include "igmp/sampling/superellipsoid_region.hpp"
 
 namespace igmp {
@@ -31,8 +31,8 @@ struct PcaSamplerSettings {
   /// Accepted samples needed before H leaves H_ini. Six points are the least that give a full-rank
   /// 5 x 5 covariance; 10 is chosen so that the first boxes are not shaped by a handful of points.
   std::size_t min_samples = 10;
-  /// The eigen-decomposition is recomputed every this many accepted samples. A 5 x 5
-  /// SelfAdjointEigenSolver costs a few microseconds, so the default recomputes on every one
+  /// The eigen-decomposition is recomputed every this many accepted samples. A 5 x 5 Jacobi
+  /// decomposition costs about a microsecond, so the default recomputes on every one
   /// (the thesis' step 3 after each insertion).
   std::size_t recompute_interval = 1;
   /// Half-width of H along principal axis i is extension_factor * sqrt(lambda_i) (the thesis' "e
@@ -114,7 +114,7 @@ class PcaSampler {
   /// Like sample() but returns the parameters of A (raw units); position() maps them.
   [[nodiscard]] SuperellipsoidParameters sample_parameters(
       std::uniform_random_bit_generator auto& rng) {
-    SuperellipsoidParameters u;
+    SuperellipsoidParameters u = box_.centre;  // overwritten: settings ensure max_draws >= 1
     bool inside = false;
     for (std::size_t draw = 0; draw < settings_.max_draws && !inside; ++draw) {
       SuperellipsoidParameters t;
@@ -187,12 +187,11 @@ class PcaSampler {
   // Step 3 of section 4.1.1: eigen-decomposition of cov(PCAmat); M = eigenvectors, mv = mean,
   // e = factor * sqrt(eigenvalues) within the floor and ceiling.
   void recompute_box() {
-    solver_.compute(statistics_.covariance());
-    if (solver_.info() != Eigen::Success) return;  // keep the last good H
-    box_.orientation = solver_.eigenvectors();
+    const auto eigen = detail::pca_symmetric_eigen<5>(statistics_.covariance());
+    box_.orientation = eigen.vectors;
     box_.centre = statistics_.mean();
     for (Eigen::Index i = 0; i < 5; ++i) {
-      const double lambda = std::max(0.0, solver_.eigenvalues()(i));  // round-off may give -0
+      const double lambda = std::max(0.0, eigen.values(i));  // round-off may give tiny negatives
       box_.extension(i) = std::clamp(settings_.extension_factor * std::sqrt(lambda),
                                      settings_.min_extension, settings_.max_extension);
     }
@@ -203,7 +202,6 @@ class PcaSampler {
   PcaSamplerSettings settings_;
   PcaBox box_{};
   detail::PcaRunningCovariance<5> statistics_{};
-  Eigen::SelfAdjointEigenSolver<Matrix5> solver_{};
   std::optional<SuperellipsoidParameters> pending_{};
   bool adapted_ = false;
   std::size_t draws_ = 0;
