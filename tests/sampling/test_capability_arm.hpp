@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "igmp/core/random.hpp"
+#include "igmp/sampling/capability_map.hpp"
 
 namespace capmap_test {
 
@@ -20,8 +21,8 @@ struct BoxWristArm {
   Configuration lower, upper;
 
   BoxWristArm() {
-    lower << 0.0, 0.0, 0.0, -std::numbers::pi, 0.0, -1.0;
-    upper << 0.30, 0.20, 0.25, std::numbers::pi, 2.0, 1.0;
+    lower << 0.0, 0.0, 0.0, -std::numbers::pi, 0.0, -2.5;
+    upper << 0.30, 0.20, 0.25, std::numbers::pi, 2.0, 2.5;
   }
   std::size_t dof() const { return 6; }
   const Configuration& lower_limits() const { return lower; }
@@ -78,5 +79,26 @@ struct BoxWristIk {
     return arm->ik(target);
   }
 };
+
+/// Settings of the small test map (coarse rotational grid so tests stay fast).
+inline igmp::CapabilityMapSettings small_settings() {
+  igmp::CapabilityMapSettings s;
+  s.voxel_size = 0.05;
+  s.direction_count = 60;
+  s.roll_bin_count = 8;
+  s.bounds_samples = 20000;
+  s.fk_samples = 200000;
+  s.ik_attempts_per_voxel = 40;
+  s.thread_count = 2;
+  return s;
+}
+
+/// The map of BoxWristArm with small_settings(), built once per test binary.
+inline const igmp::CapabilityMap& small_map() {
+  static const BoxWristArm arm;
+  static const BoxWristIk ik{&arm};
+  static const igmp::CapabilityMap map = igmp::build_capability_map(arm, ik, small_settings());
+  return map;
+}
 
 }  // namespace capmap_test

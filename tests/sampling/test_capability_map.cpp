@@ -92,24 +92,8 @@ TEST(CapabilitySphere, RejectsBadSizes) {
   EXPECT_THROW(CapmapSphere(70000, 12), igmp::InvalidArgumentError);
 }
 
-CapabilityMapSettings small_settings() {
-  CapabilityMapSettings s;
-  s.voxel_size = 0.05;
-  s.direction_count = 60;
-  s.roll_bin_count = 8;
-  s.bounds_samples = 20000;
-  s.fk_samples = 200000;
-  s.ik_attempts_per_voxel = 40;
-  s.thread_count = 2;
-  return s;
-}
-
-const CapabilityMap& small_map() {
-  static const capmap_test::BoxWristArm arm;
-  static const capmap_test::BoxWristIk ik{&arm};
-  static const CapabilityMap map = igmp::build_capability_map(arm, ik, small_settings());
-  return map;
-}
+using capmap_test::small_map;
+using capmap_test::small_settings;
 
 TEST(CapabilityMap, QueriesEqualALinearScanOfTheStoredData) {
   const CapabilityMap& map = small_map();
@@ -211,6 +195,7 @@ TEST(CapabilityMap, AgreesWithTheExactReachabilityOfTheTestArm) {
   CapabilityMapSettings s = small_settings();
   // The grid is exactly the prismatic box, so voxel walls coincide with the workspace boundary.
   s.workspace = Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.30, 0.20, 0.25));
+  s.fk_samples = 20000;  // few enough that FK alone leaves holes for IK to fill
   const CapabilityMap hybrid = igmp::build_capability_map(arm, ik, s);
   const CapabilityMap fk_only = igmp::build_capability_map_fk_only(arm, s);
   EXPECT_EQ(fk_only.settings().ik_attempts_per_voxel, 0u);

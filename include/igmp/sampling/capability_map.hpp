@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <concepts>
@@ -70,6 +71,12 @@ struct CapabilityMapSettings {
   /// the centre poses of still-empty bins next to reached ones, most-surrounded first, so IK fills
   /// the holes FK left and pushes the reachable set to its true boundary. 0 = FK only.
   std::uint32_t ik_attempts_per_voxel = 64;
+  /// Final clean-up: a reached bin with fewer reached neighbours than this (among its two roll
+  /// neighbours and the bins of the 6 nearest directions in the same voxel, all counted before any
+  /// removal) is removed. Such isolated bins are mostly slivers on the boundary of the reachable
+  /// set, where most of the bin is unreachable; removing them buys precision for little recall.
+  /// 0 = keep everything.
+  std::uint32_t min_reached_neighbours = 1;
   /// Seed of all random numbers of the build; same seed and settings, same map.
   std::uint64_t seed = 0x16a9c0ffee;
   /// Worker threads (0 = std::thread::hardware_concurrency()). Does not change the result, and is
@@ -88,7 +95,7 @@ struct CapabilityMapSettings {
            tool_approach_axis == other.tool_approach_axis && tool_x_axis == other.tool_x_axis &&
            same_box(workspace, other.workspace) && bounds_samples == other.bounds_samples &&
            fk_samples == other.fk_samples && ik_attempts_per_voxel == other.ik_attempts_per_voxel &&
-           seed == other.seed;
+           min_reached_neighbours == other.min_reached_neighbours && seed == other.seed;
   }
 
   /// Throws InvalidArgumentError (naming the field) unless every value is usable: voxel size > 0,
@@ -187,12 +194,13 @@ struct CapabilityMapBuildReport {
   bool built = false;  ///< true when this map object was generated (not loaded)
   std::size_t thread_count = 0;
   double bounds_seconds = 0.0, fk_seconds = 0.0, ik_seconds = 0.0, total_seconds = 0.0;
-  std::uint64_t fk_samples = 0;          ///< FK samples drawn
-  std::uint64_t fk_samples_outside = 0;  ///< of those, outside the grid (dropped)
-  std::uint64_t fk_reached_bins = 0;     ///< bins set after the FK phase
-  std::uint64_t ik_voxels = 0;           ///< voxels the IK phase visited
-  std::uint64_t ik_attempts = 0;         ///< IK calls
-  std::uint64_t ik_successes = 0;        ///< IK calls that reached their bin's centre pose
+  std::uint64_t fk_samples = 0;             ///< FK samples drawn
+  std::uint64_t fk_samples_outside = 0;     ///< of those, outside the grid (dropped)
+  std::uint64_t fk_reached_bins = 0;        ///< bins set after the FK phase
+  std::uint64_t ik_voxels = 0;              ///< voxels the IK phase visited
+  std::uint64_t ik_attempts = 0;            ///< IK calls
+  std::uint64_t ik_successes = 0;           ///< IK calls that reached their bin's centre pose
+  std::uint64_t removed_isolated_bins = 0;  ///< bins dropped by min_reached_neighbours
 };
 
 /// The capability map: voxel grid, rotational grid, one bit per bin, reachability per voxel.
@@ -298,6 +306,23 @@ class CapabilityMap {
     if (voxel < 0) return 0.0;
     const std::int32_t block = block_of_voxel_[static_cast<std::size_t>(voxel)];
     return block < 0 ? 0.0 : static_cast<double>(reachability_[static_cast<std::size_t>(block)]);
+  }
+
+  /// True when the voxel of `base_p` has a reachable bin in some roll about the direction nearest
+  /// to `approach` (base frame, any length > 0): "the tool can approach along this direction
+  /// here". Throws for non-finite input.
+  [[nodiscard]] bool approach_reachable(const Vector3& base_p, const Vector3& approach) const {
+    require_finite(base_p, "base_p");
+    require_finite(approach, "approach");
+    const std::int64_t voxel = grid_.voxel_index(base_p);
+    if (voxel < 0) return false;
+    const std::int32_t block = block_of_voxel_[static_cast<std::size_t>(voxel)];
+    if (block < 0) return false;
+    const std::size_t first = sphere_.nearest_direction(approach) * settings_.roll_bin_count;
+    const std::uint64_t* words = words_.data() + static_cast<std::size_t>(block) * words_per_voxel_;
+    for (std::size_t bit = first; bit < first + settings_.roll_bin_count; ++bit)
+      if ((words[bit / 64] >> (bit % 64)) & 1u) return true;
+    return false;
   }
 
   /// The bin of a pose, or nullopt outside the grid. Throws for a non-finite pose.

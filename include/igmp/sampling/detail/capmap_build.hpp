@@ -138,6 +138,7 @@ class CapmapBuilder {
       report_.fk_reached_bins += static_cast<std::uint64_t>(std::popcount(word));
 
     if (settings_.ik_attempts_per_voxel > 0 && ik_ != nullptr) run_ik();
+    if (settings_.min_reached_neighbours > 0) remove_isolated_bins();
     report_.ik_seconds = elapsed() - report_.bounds_seconds - report_.fk_seconds;
 
     std::vector<std::uint32_t> occupied;
@@ -355,6 +356,31 @@ class CapmapBuilder {
     report_.ik_voxels = voxels.size();
     report_.ik_attempts = attempts.load();
     report_.ik_successes = successes.load();
+  }
+
+  // Clean-up pass (CapabilityMapSettings::min_reached_neighbours), voxel by voxel; scores are
+  // taken from the bits before any removal in that voxel, so the order does not matter.
+  void remove_isolated_bins() {
+    std::atomic<std::uint64_t> removed{0};
+    capmap_parallel_for(
+        threads_, grid_.voxel_count(),
+        [&](std::size_t voxel) {
+          std::span<std::uint64_t> words(bits_.data() + voxel * words_per_voxel_, words_per_voxel_);
+          if (std::all_of(words.begin(), words.end(), [](std::uint64_t w) { return w == 0; }))
+            return;
+          const std::vector<std::uint64_t> before(words.begin(), words.end());
+          std::uint64_t count = 0;
+          for (std::size_t bit = 0; bit < bins_; ++bit) {
+            if (!test(before, bit) ||
+                reached_neighbours(before, bit) >= settings_.min_reached_neighbours)
+              continue;
+            words[bit / 64] &= ~(std::uint64_t{1} << (bit % 64));
+            ++count;
+          }
+          removed.fetch_add(count, std::memory_order_relaxed);
+        },
+        [] {});
+    report_.removed_isolated_bins = removed.load();
   }
 
   struct Seed {
