@@ -20,6 +20,7 @@
 #include "igmp/core/types.hpp"
 #include "igmp/geometry/detail/neighbour_graph.hpp"
 #include "igmp/geometry/pointshell.hpp"
+#include "igmp/geometry/shapes.hpp"
 #include "igmp/geometry/superellipsoid.hpp"
 
 namespace igmp {
@@ -36,12 +37,7 @@ struct PointshellSettings {
   std::size_t k_nearest = 0;
 };
 
-/// A triangle mesh in memory. Triangles are wound counter-clockwise seen from outside, so the
-/// face normal (b - a) x (c - a) points outward.
-struct TriangleMesh {
-  std::vector<Vector3> vertices;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-};
+// TriangleMesh (vertices + outward-wound triangles) is defined in geometry/shapes.hpp.
 
 namespace detail {
 
