@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -42,8 +43,8 @@ struct FingerClosingSettings {
   double step = 0.5 * std::numbers::pi / 180.0;
   /// A capsule within this gap of an object point touches it (m).
   double contact_distance = 0.002;
-  /// Phalanx capsule radius (m); the SpaceJustin collision model uses 0.0095-0.0105 [E].
-  double link_radius = 0.01;
+  /// The finger capsules (defaults: the radii of the SpaceJustin collision model).
+  HandCollisionSettings collision{};
   /// Contact model of the score: Simox' Grasp-RRT uses mu 0.35 and 8 edges (FACTS.md §7).
   WrenchSettings wrench{0.35, 8, false};
 };
@@ -75,7 +76,7 @@ class FingerCloser {
       : hand_(&hand),
         shell_(&shell),
         settings_(settings),
-        model_(hand, collision_settings(settings)),
+        model_(hand, settings.collision),
         analyzer_(settings.wrench) {
     require_positive(settings.step, "settings.step");
     require_positive(settings.contact_distance, "settings.contact_distance");
@@ -90,7 +91,9 @@ class FingerCloser {
           if (corner & (1 << k)) j(k) = hi(k);
         reach = std::max(reach, Eigen::Vector3d(hand.fingertip(i, j)).norm());
       }
-      reach_.push_back(reach + model_.fingertip_radius() + settings.link_radius +
+      const double radius = *std::max_element(settings.collision.link_radii.begin(),
+                                              settings.collision.link_radii.end());
+      reach_.push_back(reach + std::max(model_.fingertip_radius(), radius) +
                        settings.contact_distance);
     }
   }
@@ -141,12 +144,6 @@ class FingerCloser {
   [[nodiscard]] const FingerClosingSettings& settings() const noexcept { return settings_; }
 
  private:
-  static HandCollisionSettings collision_settings(const FingerClosingSettings& s) {
-    HandCollisionSettings c;
-    c.link_radius = s.link_radius;
-    return c;
-  }
-
   /// The object point closest to finger i's surface among those within contact_distance, or none.
   std::uint32_t touching_point(std::size_t i, const Joints& joints) const {
     const FingerShape shape = model_.finger_shape(i, joints);
