@@ -87,9 +87,11 @@ struct CollisionBody {
   BodyFrame frame;
   BodyPart part = BodyPart::kTorso;
   std::vector<Shape> shapes;
-  /// True for bodies that move with the right arm or its fingers (everything else is static).
+  /// True for bodies that move with the right arm (links 1..8) or its fingers; everything else,
+  /// the right shoulder mount (arm link 0) included, is static.
   [[nodiscard]] bool moving() const {
-    return frame.chain == BodyChain::kRightArm || frame.chain == BodyChain::kRightFinger;
+    return (frame.chain == BodyChain::kRightArm && frame.index > 0) ||
+           frame.chain == BodyChain::kRightFinger;
   }
 };
 

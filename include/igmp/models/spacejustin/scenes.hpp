@@ -122,27 +122,27 @@ inline constexpr double kTableTop = 0.80;
 /// kTableThickness thick, four legs of kLegSide square down to kFloor.
 inline constexpr double kTableNear = 0.30;
 inline constexpr double kTableFar = 1.10;
-inline constexpr double kTableHalfWidth = 0.70;
+inline constexpr double kTableHalfWidth = 0.85;
 inline constexpr double kTableThickness = 0.04;
 inline constexpr double kLegSide = 0.05;
 inline constexpr double kFloor = 0.0;
 /// Target position on the table (x, y of its axis) in the tabletop scene.
-inline constexpr double kTabletopObjectX = 0.55;
-inline constexpr double kTabletopObjectY = -0.25;
+inline constexpr double kTabletopObjectX = 0.62;
+inline constexpr double kTabletopObjectY = -0.50;
 /// Cupboard standing on the table: open towards the robot (-x), interior x in
 /// [kCupboardNear, kCupboardNear + kCupboardDepth], y within kCupboardHalfWidth of
 /// kCupboardCentreY, floor board on the table, a shelf board kShelfHeight above the floor board,
 /// top kCupboardHeight above the table; walls kWall thick.
-inline constexpr double kCupboardNear = 0.45;
+inline constexpr double kCupboardNear = 0.60;
 inline constexpr double kCupboardDepth = 0.35;
-inline constexpr double kCupboardCentreY = -0.25;
+inline constexpr double kCupboardCentreY = -0.56;
 inline constexpr double kCupboardHalfWidth = 0.22;
 inline constexpr double kWall = 0.02;
 inline constexpr double kShelfHeight = 0.32;
 inline constexpr double kCupboardHeight = 0.55;
 /// Target position inside the cupboard.
-inline constexpr double kCupboardObjectX = 0.58;
-inline constexpr double kCupboardObjectY = -0.25;
+inline constexpr double kCupboardObjectX = 0.72;
+inline constexpr double kCupboardObjectY = -0.56;
 }  // namespace scene_layout
 
 namespace detail {
@@ -166,8 +166,8 @@ inline Shape box_between(const Eigen::Vector3d& lower, const Eigen::Vector3d& up
 /// - Cupboard: the table plus a cupboard on it (floor board, shelf board above the target, top,
 ///   back and side walls, open front); the target stands on the floor board.
 /// - Obstacle cells add other objects that block the easy grasps: on the table, a box directly in
-///   front of the target (between robot and target, taller than the target, so the straight front
-///   approach is closed) and a can at its right side; the top, the left and the back stay open.
+///   front of the target (between robot and target, 0.11 high, so the straight front approach at
+///   mid height is closed) and a can at its right side; the top, the left and the back stay open.
 ///   In the cupboard, a can at the target's right side and a low box in front-right: the grasp
 ///   from the front-left (and over the low box) stays open.
 inline Scene make_scene(SceneCell cell) {
@@ -220,14 +220,16 @@ inline Scene make_scene(SceneCell cell) {
                                   detail::translation(object_x, side_y, object_base + can_half),
                                   "obstacle_can"));
     if (cell.scene == SceneKind::kTabletop) {
-      // A box in front of the target, wider and taller than it: closes the straight front approach.
-      const double front_x = object_x - 0.5 * scene.object_dimensions.size.x() - 0.04;
-      obs.push_back(box_between(V(front_x - 0.08, object_y - 0.09, object_base),
-                                V(front_x, object_y + 0.09, object_base + 0.22), "obstacle_box"));
-    } else {
-      // A low box in front-right of the target inside the cupboard.
+      // A box just in front of the target (0.05 deep, 0.16 wide, 0.11 high): closes the
+      // straight front approach at the object's mid height; it stays clear of the home posture's
+      // forearm and hand, which pass above it.
       const double front_x = object_x - 0.5 * scene.object_dimensions.size.x() - 0.03;
-      obs.push_back(box_between(V(front_x - 0.06, object_y - 0.10, object_base),
+      obs.push_back(box_between(V(front_x - 0.05, object_y - 0.08, object_base),
+                                V(front_x, object_y + 0.08, object_base + 0.11), "obstacle_box"));
+    } else {
+      // A low box (0.07 high) in front-right of the target inside the cupboard.
+      const double front_x = object_x - 0.5 * scene.object_dimensions.size.x() - 0.025;
+      obs.push_back(box_between(V(front_x - 0.05, object_y - 0.10, object_base),
                                 V(front_x, object_y + 0.01, object_base + 0.07), "obstacle_box"));
     }
   }

@@ -1,8 +1,9 @@
 /// @file fcl_geometry.hpp
 /// Internals of the FCL checker: igmp::Shape -> FCL geometry, and a collision object whose AABB is
-/// the tight box of the primitive under its current rotation. FCL's own CollisionObject::computeAABB
-/// uses the bounding sphere of the local AABB for every rotated object, which for a 0.4 m capsule
-/// is a cube of about 0.6 m side: the broad phase would then report almost every pair.
+/// the tight box of the primitive under its current rotation. FCL's own
+/// CollisionObject::computeAABB uses the bounding sphere of the local AABB for every rotated
+/// object, which for a 0.4 m capsule is a cube of about 0.6 m side: the broad phase would then
+/// report almost every pair.
 #pragma once
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -40,7 +41,7 @@ struct LocalBounds {
 
 /// FCL geometry for an igmp geometry (meshes as OBBRSS bounding-volume hierarchies).
 inline std::shared_ptr<::fcl::CollisionGeometryd> make_fcl_geometry(const ShapeGeometry& geometry,
-                                                                   LocalBounds& bounds) {
+                                                                    LocalBounds& bounds) {
   return std::visit(
       [&](const auto& g) -> std::shared_ptr<::fcl::CollisionGeometryd> {
         using G = std::decay_t<decltype(g)>;
@@ -48,15 +49,18 @@ inline std::shared_ptr<::fcl::CollisionGeometryd> make_fcl_geometry(const ShapeG
           bounds = {LocalBounds::Kind::kBox, Eigen::Vector3d::Zero(), g.half_extents, 0.0, 0.0};
           return std::make_shared<::fcl::Boxd>(2.0 * g.half_extents);
         } else if constexpr (std::is_same_v<G, Cylinder>) {
-          bounds = {LocalBounds::Kind::kCylinder, {}, {}, g.half_length, g.radius};
+          bounds = {LocalBounds::Kind::kCylinder, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                    g.half_length, g.radius};
           return std::make_shared<::fcl::Cylinderd>(g.radius, 2.0 * g.half_length);
         } else if constexpr (std::is_same_v<G, Capsule>) {
-          bounds = {LocalBounds::Kind::kSegment, {}, {}, g.half_length, g.radius};
+          bounds = {LocalBounds::Kind::kSegment, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                    g.half_length, g.radius};
           // A zero-length capsule is a sphere; FCL's capsule code divides by the length in places.
           if (g.half_length <= 0.0) return std::make_shared<::fcl::Sphered>(g.radius);
           return std::make_shared<::fcl::Capsuled>(g.radius, 2.0 * g.half_length);
         } else if constexpr (std::is_same_v<G, Sphere>) {
-          bounds = {LocalBounds::Kind::kSegment, {}, {}, 0.0, g.radius};
+          bounds = {LocalBounds::Kind::kSegment, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                    0.0, g.radius};
           return std::make_shared<::fcl::Sphered>(g.radius);
         } else {
           Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -94,7 +98,7 @@ struct Aabb {
 inline Aabb world_aabb(const LocalBounds& b, const Eigen::Isometry3d& world_T_shape) {
   const Eigen::Matrix3d& r = world_T_shape.linear();
   Eigen::Vector3d centre = world_T_shape.translation();
-  Eigen::Vector3d half;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
   switch (b.kind) {
     case LocalBounds::Kind::kBox:
       centre += r * b.centre;
@@ -106,9 +110,8 @@ inline Aabb world_aabb(const LocalBounds& b, const Eigen::Isometry3d& world_T_sh
     case LocalBounds::Kind::kCylinder: {
       // The cap disc of radius r with normal a extends r sqrt(1 - a_i^2) along world axis i.
       const Eigen::Vector3d a = r.col(2);
-      const Eigen::Vector3d disc = (Eigen::Vector3d::Ones() - a.cwiseProduct(a))
-                                       .cwiseMax(0.0)
-                                       .cwiseSqrt();
+      const Eigen::Vector3d disc =
+          (Eigen::Vector3d::Ones() - a.cwiseProduct(a)).cwiseMax(0.0).cwiseSqrt();
       half = a.cwiseAbs() * b.half_length + b.radius * disc;
       break;
     }
