@@ -188,6 +188,26 @@ TEST(HandPoseConeRule, ApproachOppositeToTheHandAxis) {
   EXPECT_LT((T.linear().col(0) - Vector3::UnitX()).norm(), 1e-12);
 }
 
+TEST(HandPose, AimRotationIsExactEvenForNearlyOppositeAxes) {
+  // The aiming rotation alone: a onto d for random pairs, including d = -a and d within 1e-9 of
+  // -a (the half-turn branch), checked as R a == d, and for acute pairs as the shortest arc
+  // (rotation angle == angle(a, d)).
+  igmp::Rng rng(6);
+  for (int i = 0; i < 3000; ++i) {
+    const Vector3 a = igmp::random_unit_vector(rng);
+    Vector3 d = igmp::random_unit_vector(rng);
+    if (i % 3 == 1) d = -a;
+    if (i % 3 == 2)
+      d = (-a + std::pow(10.0, -(i % 10)) * igmp::random_unit_vector(rng)).normalized();
+    const Eigen::Quaterniond q = igmp::detail::pca_aim_rotation(a, d);
+    EXPECT_NEAR(q.norm(), 1.0, 1e-14);
+    EXPECT_LT((q * a - d).norm(), 1e-14) << "case " << i;
+    if (a.dot(d) < 0.0) continue;
+    const double angle = 2.0 * std::atan2(q.vec().norm(), std::abs(q.w()));
+    EXPECT_NEAR(angle, std::atan2(a.cross(d).norm(), a.dot(d)), 1e-12) << "case " << i;
+  }
+}
+
 TEST(HandPoseMainAxis, PalmXParallelToProjectedAxis) {
   igmp::Rng rng(4);
   for (int i = 0; i < 3000; ++i) {

@@ -13,7 +13,7 @@
 #include "igmp/core/error.hpp"
 #include "igmp/core/random.hpp"
 #include "igmp/core/types.hpp"
-#include "igmp/sampling/detail/pca_superellipsoid_math.hpp"
+#include "igmp/geometry/superellipsoid.hpp"
 
 namespace igmp {
 
@@ -127,8 +127,8 @@ class SuperellipsoidRegion {
     const double inv = 1.0 / shape_.epsilon2;
     const double a1 = 0.5 * (lower_(kA1) + upper_(kA1));
     const double a2 = 0.5 * (lower_(kA2) + upper_(kA2));
-    const double omega_c = std::atan2(detail::pca_signed_sin(phi, inv) / std::pow(a2, inv),
-                                      detail::pca_signed_cos(phi, inv) / std::pow(a1, inv));
+    const double omega_c = std::atan2(signed_sin_power(phi, inv) / std::pow(a2, inv),
+                                      signed_cos_power(phi, inv) / std::pow(a1, inv));
     lower_(kOmega) = omega_c - half_width;
     upper_(kOmega) = omega_c + half_width;
   }
@@ -137,8 +137,8 @@ class SuperellipsoidRegion {
   /// (a1 c(eta,e1) c(omega,e2), a2 c(eta,e1) s(omega,e2), a3 s(eta,e1)). Does not check that x is
   /// in A (hot path); see contains().
   [[nodiscard]] Vector3 position(const SuperellipsoidParameters& x) const {
-    return detail::pca_superellipsoid_point(x.head<3>(), x(kEta), x(kOmega), shape_.epsilon1,
-                                            shape_.epsilon2);
+    return superellipsoid_surface_point(x(kA1), x(kA2), x(kA3), shape_.epsilon1, shape_.epsilon2,
+                                        x(kEta), x(kOmega));
   }
 
   /// Whether x lies in A (bounds inclusive).

@@ -25,6 +25,24 @@ inline Vector3 pca_perpendicular_part(const Vector3& v, const Vector3& d) {
   return v - v.dot(d) * d;
 }
 
+/// A rotation taking the unit vector a onto the unit vector d. For a . d >= 0 it is the shortest
+/// arc, the quaternion (1 + a.d, a x d) normalised, which is well conditioned there. For obtuse
+/// angles the shortest arc's axis is ill-conditioned (a x d -> 0 as d -> -a), so the rotation is
+/// split into a half turn about an axis perpendicular to a (a -> -a) and the now acute arc from -a
+/// to d: exact for d = -a and accurate near it, at the price of some twist about d, which the roll
+/// step fixes afterwards anyway. (Written out instead of Eigen's Quaternion::FromTwoVectors, whose
+/// SVD fallback makes GCC 12 warn -Wmaybe-uninitialized inside Eigen.)
+inline Eigen::Quaterniond pca_aim_rotation(const Vector3& a, const Vector3& d) {
+  const auto acute = [](const Vector3& from, const Vector3& to) {
+    const Vector3 axis = from.cross(to);
+    return Eigen::Quaterniond(1.0 + from.dot(to), axis.x(), axis.y(), axis.z()).normalized();
+  };
+  if (a.dot(d) >= 0.0) return acute(a, d);
+  const Vector3 u = a.unitOrthogonal();
+  const Eigen::Quaterniond half_turn(0.0, u.x(), u.y(), u.z());
+  return acute(-a, d) * half_turn;
+}
+
 /// Validates the inputs shared by all hand-pose rules and aims the approach axis at the centre.
 inline PcaApproachFrame pca_approach_frame(const Vector3& object_p_hand,
                                            const Vector3& object_p_centre,
@@ -54,8 +72,7 @@ inline PcaApproachFrame pca_approach_frame(const Vector3& object_p_hand,
                                                   ": " + format_values(hand_palm_x));
   PcaApproachFrame frame;
   frame.direction = to_centre / distance;
-  // FromTwoVectors handles the antiparallel case (a == -d) by picking some perpendicular axis.
-  frame.aim = Eigen::Quaterniond::FromTwoVectors(a, frame.direction);
+  frame.aim = pca_aim_rotation(a, frame.direction);
   frame.palm_x = frame.aim * x;
   return frame;
 }
