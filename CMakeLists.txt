@@ -43,6 +43,7 @@ if(IGMP_SANITIZE)
   target_compile_options(igmp_warnings INTERFACE -fsanitize=${IGMP_SANITIZE} -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=all)
   target_link_options(igmp_warnings INTERFACE -fsanitize=${IGMP_SANITIZE})
+  target_compile_definitions(igmp_warnings INTERFACE IGMP_SANITIZED=1)
 endif()
 
 if(IGMP_BUILD_TESTS)

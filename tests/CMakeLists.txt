@@ -2,6 +2,10 @@ find_package(GTest REQUIRED)
 find_package(Qhull REQUIRED)  # test oracle only (DESIGN.md §Conventions 8); never used by the headers
 include(GoogleTest)
 
+# Expensive artefacts the tests build once (the SpaceJustin capability map), shared by every build
+# tree of this checkout (the normal and the sanitizer build of scripts/test.sh).
+set(IGMP_TEST_CACHE_DIR "${PROJECT_SOURCE_DIR}/build/cache" CACHE PATH "Cache of test artefacts")
+
 # One test executable per layer: few executables (link time on a 2-core machine), and a broken
 # layer does not stop the others from building. Every tests/<layer>/*.cpp joins its layer's binary.
 set(igmp_test_layers core kinematics collision grasp sampling planning)
@@ -15,7 +19,8 @@ foreach(layer ${igmp_test_layers})
   target_link_libraries(${target} PRIVATE igmp::fcl igmp_warnings GTest::gtest GTest::gtest_main
                                           Qhull::qhull_r)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${target} PRIVATE IGMP_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  target_compile_definitions(${target} PRIVATE IGMP_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                               IGMP_TEST_CACHE_DIR="${IGMP_TEST_CACHE_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)

@@ -1,0 +1,511 @@
+/// @file grasp_motion_planner.hpp
+/// The integrated grasp and motion planner of thesis section 4.2 (Algorithms 1-3): given only the
+/// start configuration of an arm/hand robot and the pose of the object, it grows a tree from the
+/// start while it searches hand poses around the object for reachable Independent Contact Regions;
+/// every valid grasp starts its own goal tree, and the start tree is connected to a goal tree
+/// chosen with probability proportional to its grasp quality Q_ICR (eq. 4.5).
+///
+/// The two variants of the thesis are two choices of the sampler template parameter:
+/// PCA-RRT (SuperellipsoidRegion + PcaSampler, section 4.1.1) and CAP-RRT (CapabilitySampler,
+/// section 4.1.2). `models/spacejustin/planning.hpp` assembles both for the example robot.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "igmp/core/concepts.hpp"
+#include "igmp/core/random.hpp"
+#include "igmp/core/status.hpp"
+#include "igmp/core/stop_condition.hpp"
+#include "igmp/core/timer.hpp"
+#include "igmp/core/types.hpp"
+#include "igmp/grasp/grasp.hpp"
+#include "igmp/planning/grasp_plan.hpp"
+#include "igmp/planning/nearest_neighbors.hpp"
+#include "igmp/planning/path_shortcutting.hpp"
+#include "igmp/planning/rrt_connect.hpp"
+#include "igmp/planning/tree.hpp"
+#include "igmp/sampling/hand_pose.hpp"
+
+namespace igmp {
+
+/// The collision checker the integrated planner needs for an arm `Q` with fingers `F`:
+/// - `is_valid(q)` / `is_valid_motion(a, b)`: arm and hand with the fingers at the posture last
+///   given to `set_finger_joints` against the environment, the target object and itself;
+/// - `is_valid_grasp(q, fingers)`: the same with the fingers at `fingers`, except that the
+///   fingertips may touch the target object (the grasp contacts).
+template <class C, class Q, class F>
+concept ArmHandChecker = StateValidityChecker<C, Q> && MotionValidator<C, Q> &&
+    requires(C& c, const Q& q, std::span<const F> fingers) {
+  c.set_finger_joints(fingers);
+  { c.is_valid_grasp(q, fingers) } -> std::convertible_to<bool>;
+};
+
+/// Alg. 3 (validGoal) for one hand pose relative to the object: reachable ICRs, Q_ICR, the
+/// minimum-quality test and a collision-free finger configuration, or nullopt
+/// (igmp::GraspEvaluator models it). `last_report().reaching_fingers` is the number of fingers
+/// with reachable object points of the last call: the PCA feedback of section 4.1.1 needs
+/// ">= 2 fingers reach the object". When the evaluator also offers
+/// `evaluate(object_T_hand, rng, timers)`, it books its reachability and ICR time itself;
+/// otherwise the whole call counts as ICR time.
+template <class E>
+concept GoalEvaluator = requires(E& e, const Eigen::Isometry3d& object_T_hand, Rng& rng) {
+  { e.evaluate(object_T_hand, rng) } -> std::same_as<std::optional<Grasp>>;
+  { e.last_report().reaching_fingers } -> std::convertible_to<std::size_t>;
+};
+
+/// How the roll of the hand about its approach axis is chosen (section 4.1.3).
+enum class HandOrientationRule {
+  kConeRule,  ///< palm x axis onto the object's x-y plane through the 60 deg cone (section 4.1.3)
+  kMainAxis,  ///< palm parallel to the object's main axis of inertia (section 4.1.1, [27])
+};
+
+/// Settings of GraspMotionPlanner; the defaults are the thesis' values where it gives them.
+struct GraspMotionPlannerSettings {
+  /// Seed of the planner's engine: same seed and inputs, same path.
+  std::uint64_t seed = 1;
+  /// Alg. 1 line 6: before the first goal, the share of iterations that extend the start tree
+  /// toward a uniform sample (the other 80 % search goals).
+  double explore_probability = 0.2;
+  /// Alg. 1 line 19: once goals exist, the share of iterations that try to connect the start tree
+  /// to a goal tree (the other 20 % keep searching goals).
+  double connect_probability = 0.8;
+  /// Largest RRT step in C-space (rad, Euclidean over the arm joints).
+  double range = 0.35;
+  /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
+  double min_icr_quality = 1.0;
+  /// Roll rule of the hand pose (section 4.1.3).
+  HandOrientationRule orientation = HandOrientationRule::kConeRule;
+  ConeRollSettings cone;
+  /// Object main axis of inertia in the object frame, for kMainAxis.
+  Eigen::Vector3d object_main_axis = Eigen::Vector3d::UnitZ();
+  /// Waypoints of the finger-closing motion appended at the goal (>= 1).
+  std::size_t closing_steps = 10;
+  /// Path shortcutting (random shortcuts + vertex reduction), section 4.2: "smoothed using
+  /// pruning".
+  bool shortcut = true;
+  ShortcutSettings shortcut_settings{};
+  /// Called every `progress_interval` iterations (and once at the end) when set.
+  std::function<void(const GraspPlanProgress&)> progress;
+  std::uint64_t progress_interval = 64;
+
+  /// Throws InvalidArgumentError naming the first bad field.
+  void validate() const {
+    auto probability = [](double p, const char* name) {
+      require_finite(p, name);
+      if (p < 0.0 || p > 1.0)
+        throw InvalidArgumentError(name, "must be in [0, 1], got " + std::to_string(p));
+    };
+    probability(explore_probability, "settings.explore_probability");
+    probability(connect_probability, "settings.connect_probability");
+    require_positive(range, "settings.range");
+    require_finite(min_icr_quality, "settings.min_icr_quality");
+    if (min_icr_quality < 0.0)
+      throw InvalidArgumentError("settings.min_icr_quality",
+                                 "must be >= 0, got " + std::to_string(min_icr_quality));
+    require_finite(object_main_axis, "settings.object_main_axis");
+    if (object_main_axis.norm() < 1e-12)
+      throw InvalidArgumentError("settings.object_main_axis", "is zero");
+    if (closing_steps == 0) throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
+    if (progress_interval == 0)
+      throw InvalidArgumentError("settings.progress_interval", "must be >= 1");
+  }
+};
+
+namespace detail {
+
+/// Forwards validity queries to the user's checker and books their time as the collision phase.
+template <class Checker, class Q, class F>
+class TimedChecker {
+ public:
+  TimedChecker(Checker& checker, PhaseTimers& timers, GraspPlanStatistics& stats)
+      : checker_(checker), timers_(timers), stats_(stats) {}
+  bool is_valid(const Q& q) {
+    auto scope = timers_.scope(Phase::kCollision);
+    ++stats_.state_checks;
+    return checker_.is_valid(q);
+  }
+  bool is_valid_motion(const Q& a, const Q& b) {
+    auto scope = timers_.scope(Phase::kCollision);
+    ++stats_.motion_checks;
+    return checker_.is_valid_motion(a, b);
+  }
+  bool is_valid_grasp(const Q& q, std::span<const F> fingers) {
+    auto scope = timers_.scope(Phase::kCollision);
+    ++stats_.state_checks;
+    return checker_.is_valid_grasp(q, fingers);
+  }
+
+ private:
+  Checker& checker_;
+  PhaseTimers& timers_;
+  GraspPlanStatistics& stats_;
+};
+
+}  // namespace detail
+
+/// Algorithms 1-3 of the thesis over an arm `Arm` (igmp::Kinematics), its inverse kinematics
+/// `Ik`, a hand `HandType`, a collision checker `Checker` (ArmHandChecker), a hand-position
+/// sampler `Sampler` (PCA or capability map) and a goal evaluator `Evaluator` (Alg. 3).
+///
+/// Optional sampler capability, used through `if constexpr`: `pose_reachable(world_T_hand)`
+/// (CAP-RRT, section 4.1.2: "the computed transformation will be checked for reachability using
+/// the capability map, before computing the more expensive inverse kinematics").
+///
+/// The planner holds references to all components (they must outlive it) and is not thread-safe;
+/// run one planner (with its own checker, sampler and evaluator) per thread. Read-only components
+/// (arm, IK, hand, and the maps they share) may be shared between planners.
+template <Kinematics Arm, class Ik, Hand HandType, class Checker, HandPositionSampler Sampler,
+          GoalEvaluator Evaluator, class NN = KdTreeNearestNeighbors<typename Arm::Configuration>>
+requires InverseKinematics<Ik, Arm> &&
+    ArmHandChecker<Checker, typename Arm::Configuration, typename HandType::FingerJoints>
+class GraspMotionPlanner {
+ public:
+  using Configuration = typename Arm::Configuration;
+  using FingerJoints = typename HandType::FingerJoints;
+  using Result = GraspPlanResult<Configuration, FingerJoints>;
+  using Settings = GraspMotionPlannerSettings;
+
+  /// `world_T_object` is the pose of the object whose pointshell the evaluator holds. Throws
+  /// InvalidArgumentError for an invalid pose or settings.
+  GraspMotionPlanner(const Arm& arm, const Ik& ik, const HandType& hand, Checker& checker,
+                     Sampler& sampler, Evaluator& evaluator,
+                     const Eigen::Isometry3d& world_T_object, Settings settings = {})
+      : arm_(arm),
+        ik_(ik),
+        hand_(hand),
+        checker_(checker),
+        sampler_(sampler),
+        evaluator_(evaluator),
+        world_T_object_(world_T_object),
+        settings_(std::move(settings)) {
+    require_valid_pose(world_T_object, "world_T_object");
+    settings_.validate();
+  }
+
+  [[nodiscard]] const Settings& settings() const noexcept { return settings_; }
+
+  /// Plans from the arm configuration `start` with the fingers at `start_fingers` (one entry per
+  /// finger; they keep these values while the arm moves, like the thesis' HandArmStateSampler).
+  /// Throws InvalidArgumentError for a wrong size or non-finite input. Returns kInvalidStart when
+  /// the start is outside the joint limits or in collision; kSolved with a path; when `stop`
+  /// fires: kNoReachableGrasp if no goal was found by then, else kTimeout / kIterationLimit /
+  /// kCancelled.
+  [[nodiscard]] Result solve(const Configuration& start,
+                             const std::vector<FingerJoints>& start_fingers,
+                             const StopCondition& stop) {
+    const auto clock_start = std::chrono::steady_clock::now();
+    Result result;
+    Run run(*this, result, start_fingers);
+    validate_start(start, start_fingers);
+    checker_.set_finger_joints(std::span<const FingerJoints>(start_fingers));
+    if (!arm_within_limits(start) || !run.checker.is_valid(start)) {
+      result.status = Status::kInvalidStart;
+      finish(run, clock_start);
+      return result;
+    }
+    run.plan(start, stop, clock_start);
+    finish(run, clock_start);
+    return result;
+  }
+
+ private:
+  struct Goal {
+    Configuration arm;
+    Grasp grasp;
+  };
+
+  using Timed = detail::TimedChecker<Checker, Configuration, FingerJoints>;
+  using Core = RrtConnect<Configuration, Timed, Timed, NN>;
+  using TreeType = typename Core::TreeType;
+
+  /// The state of one solve() call.
+  struct Run {
+    GraspMotionPlanner& planner;
+    Result& result;
+    const std::vector<FingerJoints>& start_fingers;
+    Rng rng;
+    Timed checker;
+    Core core;
+    TreeType start_tree;
+    std::vector<TreeType> goal_trees;
+    std::vector<Goal> goals;
+    double quality_sum = 0.0;
+    bool extend_start_next = true;
+
+    Run(GraspMotionPlanner& p, Result& r, const std::vector<FingerJoints>& fingers)
+        : planner(p),
+          result(r),
+          start_fingers(fingers),
+          rng(p.settings_.seed),
+          checker(p.checker_, r.statistics.phases, r.statistics),
+          core(p.arm_.lower_limits(), p.arm_.upper_limits(), checker, checker,
+               RrtConnectSettings{p.settings_.range}) {}
+
+    GraspPlanStatistics& stats() { return result.statistics; }
+
+    /// Algorithm 1.
+    void plan(const Configuration& start, const StopCondition& stop,
+              std::chrono::steady_clock::time_point clock_start) {
+      start_tree.add_root(start);
+      const Settings& s = planner.settings_;
+      std::optional<std::pair<std::size_t, std::size_t>> connection;  // (goal tree, node there)
+      std::size_t start_node = 0;
+      while (true) {
+        const StopReason reason = stop.check(stats().iterations);
+        if (reason != StopReason::kNone) {
+          result.status = goals.empty()                      ? Status::kNoReachableGrasp
+                          : reason == StopReason::kTimeLimit ? Status::kTimeout
+                          : reason == StopReason::kCancelled ? Status::kCancelled
+                                                             : Status::kIterationLimit;
+          return;
+        }
+        ++stats().iterations;
+        if (s.progress && stats().iterations % s.progress_interval == 0) report(clock_start);
+        const double p = uniform01(rng);
+        if (goals.empty()) {  // PART 1: no goal yet (lines 4-17)
+          if (p < s.explore_probability) {
+            core.extend(start_tree, core.sample_uniform(rng));  // lines 7-8
+          } else {
+            find_and_add_goal(clock_start);  // lines 10-15
+          }
+          continue;
+        }
+        if (p < s.connect_probability) {  // PART 2 (lines 19-23)
+          const std::size_t tree = which_tree_to_connect();
+          if (auto nodes = connect_trees(tree)) {
+            connection = std::pair{tree, nodes->second};
+            start_node = nodes->first;
+            break;
+          }
+        } else {
+          find_and_add_goal(clock_start);  // lines 25-30
+        }
+      }
+      build_path(start_node, connection->first, connection->second, stop);
+      result.status = Status::kSolved;
+    }
+
+    /// Algorithm 2 (findGoal) followed by the validity checks of the goal configuration; on
+    /// success a new goal tree (updateGoalTrees).
+    void find_and_add_goal(std::chrono::steady_clock::time_point clock_start) {
+      auto goal = find_goal();
+      if (!goal) return;
+      quality_sum += goal->grasp.icr_quality;
+      stats().best_icr_quality = std::max(stats().best_icr_quality, goal->grasp.icr_quality);
+      goal_trees.emplace_back(goal->arm);
+      goals.push_back(std::move(*goal));
+      ++stats().goals_found;
+      if (stats().seconds_to_first_goal < 0.0)
+        stats().seconds_to_first_goal =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    }
+
+    std::optional<Goal> find_goal() {
+      ++stats().goal_attempts;
+      PhaseTimers& timers = stats().phases;
+      const std::optional<Eigen::Vector3d> position = planner.sampler_.sample(rng);  // line 2
+      if (!position) {
+        ++stats().hand_samples_rejected;
+        return std::nullopt;
+      }
+      const Eigen::Isometry3d object_T_hand = planner.hand_pose(*position);  // line 3
+      const Eigen::Isometry3d world_T_hand = planner.world_T_object_ * object_T_hand;
+      if constexpr (requires { planner.sampler_.pose_reachable(world_T_hand); }) {
+        bool reachable;
+        {
+          auto scope = timers.scope(Phase::kReachability);
+          reachable = planner.sampler_.pose_reachable(world_T_hand);
+        }
+        if (!reachable) {
+          ++stats().map_rejections;
+          planner.sampler_.feedback(false);
+          return std::nullopt;
+        }
+      }
+      std::optional<Configuration> arm;
+      {
+        auto scope = timers.scope(Phase::kIk);
+        ++stats().ik_calls;
+        arm = planner.ik_.solve(world_T_hand, start_tree.configuration(0), rng);  // line 4
+      }
+      if (!arm) {
+        ++stats().ik_failures;
+        planner.sampler_.feedback(false);
+        return std::nullopt;
+      }
+      if (!checker.is_valid(*arm)) {
+        ++stats().collision_rejections;
+        planner.sampler_.feedback(false);
+        return std::nullopt;
+      }
+      std::optional<Grasp> grasp;  // line 6, validGoal (Alg. 3)
+      if constexpr (requires { planner.evaluator_.evaluate(object_T_hand, rng, timers); }) {
+        grasp = planner.evaluator_.evaluate(object_T_hand, rng, timers);
+      } else {
+        auto scope = timers.scope(Phase::kIcr);
+        grasp = planner.evaluator_.evaluate(object_T_hand, rng);
+      }
+      // Section 4.1.1, conditions 2a-2c: IK exists, collision-free, >= 2 fingers reach.
+      planner.sampler_.feedback(planner.evaluator_.last_report().reaching_fingers >= 2);
+      if (!grasp || grasp->icr_quality < planner.settings_.min_icr_quality) {
+        ++stats().grasp_rejections;
+        return std::nullopt;
+      }
+      if (!closing_motion_valid(*arm, *grasp)) {
+        ++stats().closing_rejections;
+        return std::nullopt;
+      }
+      return Goal{*arm, std::move(*grasp)};
+    }
+
+    /// The fingers close from their start values to the grasp with the arm at the goal; every
+    /// intermediate posture, and the grasp itself, must be free (fingertips may touch the object).
+    bool closing_motion_valid(const Configuration& arm, const Grasp& grasp) {
+      const std::size_t steps = planner.settings_.closing_steps;
+      std::vector<FingerJoints> fingers(start_fingers.size());
+      for (std::size_t k = steps; k >= 1; --k) {  // the grasp first: most likely to fail
+        closing_posture(grasp, static_cast<double>(k) / static_cast<double>(steps), fingers);
+        if (!checker.is_valid_grasp(arm, std::span<const FingerJoints>(fingers))) return false;
+      }
+      return true;
+    }
+
+    void closing_posture(const Grasp& grasp, double t, std::vector<FingerJoints>& out) const {
+      for (std::size_t i = 0; i < start_fingers.size(); ++i) {
+        const FingerJoints target =
+            i < grasp.fingers.size() ? FingerJoints(grasp.fingers[i].joints) : start_fingers[i];
+        out[i] = start_fingers[i] + t * (target - start_fingers[i]);
+      }
+    }
+
+    /// whichTreetoConnect(): goal tree i with probability Q_ICR_i / sum_j Q_ICR_j (eq. 4.5).
+    std::size_t which_tree_to_connect() {
+      if (!(quality_sum > 0.0)) return uniform_index(rng, goals.size());
+      double u = uniform01(rng) * quality_sum;
+      for (std::size_t i = 0; i < goals.size(); ++i) {
+        u -= goals[i].grasp.icr_quality;
+        if (u < 0.0) return i;
+      }
+      return goals.size() - 1;
+    }
+
+    /// connectTrees(startTree, goalTree[i]) of Alg. 1 line 21, one RRT-Connect round: one tree
+    /// extends toward a uniform sample, the other connects to the new node; the roles alternate.
+    /// Returns (start-tree node, goal-tree node) of the meeting point.
+    std::optional<std::pair<std::size_t, std::size_t>> connect_trees(std::size_t goal_index) {
+      TreeType& goal_tree = goal_trees[goal_index];
+      const bool extend_start = extend_start_next;
+      extend_start_next = !extend_start_next;
+      TreeType& grown = extend_start ? start_tree : goal_tree;
+      TreeType& other = extend_start ? goal_tree : start_tree;
+      const ExtendResult step = core.extend(grown, core.sample_uniform(rng));
+      if (step.status == ExtendStatus::kTrapped) return std::nullopt;
+      const Configuration target = grown.configuration(step.node);
+      const ExtendResult joined = core.connect(other, target);
+      if (joined.status != ExtendStatus::kReached) return std::nullopt;
+      return extend_start ? std::pair{step.node, joined.node} : std::pair{joined.node, step.node};
+    }
+
+    /// Start-tree path to the meeting point, goal-tree path from it to the goal; shortcutting;
+    /// then the finger closing motion at the goal.
+    void build_path(std::size_t start_node, std::size_t goal_index, std::size_t goal_node,
+                    const StopCondition& stop) {
+      std::vector<Configuration> arm_path;
+      for (std::size_t n = start_node; n != TreeType::kNoParent; n = start_tree.parent(n))
+        arm_path.push_back(start_tree.configuration(n));
+      std::reverse(arm_path.begin(), arm_path.end());
+      // The meeting nodes of both trees hold the same configuration: continue after it.
+      const TreeType& goal_tree = goal_trees[goal_index];
+      for (std::size_t n = goal_tree.parent(goal_node); n != TreeType::kNoParent;
+           n = goal_tree.parent(n))
+        arm_path.push_back(goal_tree.configuration(n));
+      stats().path_length_before_shortcut = path_length(arm_path);
+      if (planner.settings_.shortcut && arm_path.size() > 2) {
+        const auto t0 = std::chrono::steady_clock::now();
+        (void)shortcut_path(arm_path, checker, planner.settings_.shortcut_settings, stop, rng);
+        stats().seconds_shortcutting =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
+      const Goal& goal = goals[goal_index];
+      result.grasp = goal.grasp;
+      result.world_T_hand = planner.world_T_object_ * goal.grasp.object_T_hand;
+      result.path.reserve(arm_path.size() + planner.settings_.closing_steps);
+      for (const Configuration& q : arm_path) result.path.push_back({q, start_fingers});
+      result.approach_begin = result.path.size() - 1;
+      std::vector<FingerJoints> fingers(start_fingers.size());
+      for (std::size_t k = 1; k <= planner.settings_.closing_steps; ++k) {
+        closing_posture(
+            goal.grasp,
+            static_cast<double>(k) / static_cast<double>(planner.settings_.closing_steps), fingers);
+        result.path.push_back({goal.arm, fingers});
+      }
+    }
+
+    void report(std::chrono::steady_clock::time_point clock_start) {
+      GraspPlanProgress progress;
+      progress.iterations = stats().iterations;
+      progress.goals_found = goals.size();
+      progress.best_icr_quality = stats().best_icr_quality;
+      progress.start_tree_size = start_tree.size();
+      for (const TreeType& tree : goal_trees) progress.goal_tree_nodes += tree.size();
+      progress.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+      planner.settings_.progress(progress);
+    }
+  };
+
+  [[nodiscard]] Eigen::Isometry3d hand_pose(const Eigen::Vector3d& object_p_hand) const {
+    const Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // object frame origin = its centre
+    if (settings_.orientation == HandOrientationRule::kMainAxis)
+      return hand_pose_main_axis(hand_, object_p_hand, centre, settings_.object_main_axis);
+    return hand_pose_cone_rule(hand_, object_p_hand, centre, settings_.cone);
+  }
+
+  [[nodiscard]] bool arm_within_limits(const Configuration& q) const {
+    return (q.array() >= arm_.lower_limits().array()).all() &&
+           (q.array() <= arm_.upper_limits().array()).all();
+  }
+
+  void validate_start(const Configuration& start, const std::vector<FingerJoints>& fingers) const {
+    require_size(start, static_cast<Eigen::Index>(arm_.dof()), "start");
+    require_finite(start, "start");
+    if (fingers.size() != hand_.finger_count())
+      throw InvalidArgumentError(
+          "start_fingers", "has " + std::to_string(fingers.size()) + " entries, the hand has " +
+                               std::to_string(hand_.finger_count()) + " fingers");
+    for (std::size_t i = 0; i < fingers.size(); ++i)
+      require_finite(fingers[i], "start_fingers[" + std::to_string(i) + "]");
+  }
+
+  void finish(Run& run, std::chrono::steady_clock::time_point clock_start) const {
+    GraspPlanStatistics& s = run.result.statistics;
+    s.start_tree_size = run.start_tree.size();
+    s.goal_tree_nodes = 0;
+    for (const TreeType& tree : run.goal_trees) s.goal_tree_nodes += tree.size();
+    s.seconds_total =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    s.phases.add(Phase::kRest, std::max(0.0, s.seconds_total - s.phases.measured_seconds()));
+    if (settings_.progress) run.report(clock_start);
+  }
+
+  const Arm& arm_;
+  const Ik& ik_;
+  const HandType& hand_;
+  Checker& checker_;
+  Sampler& sampler_;
+  Evaluator& evaluator_;
+  Eigen::Isometry3d world_T_object_;
+  Settings settings_;
+};
+
+}  // namespace igmp
