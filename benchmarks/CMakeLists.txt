@@ -5,3 +5,6 @@ file(GLOB igmp_micro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro
 add_executable(igmp_micro_benchmarks ${igmp_micro_sources})
 target_link_libraries(igmp_micro_benchmarks PRIVATE igmp::fcl igmp_warnings benchmark::benchmark
                                                     benchmark::benchmark_main Qhull::qhull_r)
+
+# Baselines (Grasp-RRT, sequential OMPL pipeline) and the chapter-6 scenario benchmark.
+add_subdirectory(baselines)
