@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -105,6 +106,10 @@ class NumericIk {
 
  private:
   static constexpr int kRows = Configuration::RowsAtCompileTime;
+  static constexpr double kShrink = 0.1;
+  static constexpr double kGrow = 10.0;
+  static constexpr double kMinDamping = 1e-12;
+  static constexpr double kMaxDamping = 1e6;
   using Jacobian = Eigen::Matrix<double, 6, kRows>;
   using Square = Eigen::Matrix<double, kRows, kRows>;
 
@@ -117,6 +122,13 @@ class NumericIk {
     }
   }
 
+  static Configuration lm_step(const Jacobian& jac, const Eigen::Matrix<double, 6, 1>& e,
+                               double damping) {
+    Square h = jac.transpose() * jac;
+    h.diagonal().array() += damping;
+    return h.ldlt().solve(jac.transpose() * e);
+  }
+
   bool converged(const Eigen::Matrix<double, 6, 1>& e) const {
     return e.head<3>().norm() <= settings_.position_tolerance &&
            e.tail<3>().norm() <= settings_.orientation_tolerance;
@@ -126,27 +138,51 @@ class NumericIk {
   template <class OutOfTime>
   bool descend(const Eigen::Isometry3d& target, Configuration& q, const Configuration& lower,
                const Configuration& upper, OutOfTime& out_of_time) const {
-    Eigen::Isometry3d pose;
-    Jacobian jac(6, q.size());
+    Eigen::Isometry3d pose, trial_pose;
+    Jacobian jac(6, q.size()), trial_jac(6, q.size());
     evaluate(q, pose, jac);
     Eigen::Matrix<double, 6, 1> e = pose_error(target, pose);
+    double error = e.squaredNorm();
+    // Adaptive part of the damping (Levenberg-Marquardt): shrinks after a step that lowered the
+    // error, grows after one that did not (the step is then rejected).
+    double adaptive = settings_.damping;
     for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
       if (converged(e)) return true;
       if ((iteration & 7) == 7 && out_of_time()) return false;
       // Sugihara's damping E + w: large far from the target (robust), small near it (quadratic
       // convergence), never zero (singular configurations stay solvable).
-      const double damping = 0.5 * e.squaredNorm() + settings_.damping;
-      Square h = jac.transpose() * jac;
-      h.diagonal().array() += damping;
-      Configuration step = h.ldlt().solve(jac.transpose() * e);
+      const double damping = 0.5 * error + adaptive;
+      Configuration step = lm_step(jac, e, damping);
+      // Joints on a limit that the step pushes further out cannot move: solve again without
+      // them (an active-set projection), so the other joints make up for them instead of the
+      // clamped step losing that share of the correction.
+      Jacobian free = jac;
+      bool blocked = false;
+      for (Eigen::Index i = 0; i < q.size(); ++i) {
+        if ((q(i) <= lower(i) && step(i) < 0.0) || (q(i) >= upper(i) && step(i) > 0.0)) {
+          free.col(i).setZero();
+          blocked = true;
+        }
+      }
+      if (blocked) step = lm_step(free, e, damping);
       const double norm = step.norm();
       if (norm > settings_.max_step) step *= settings_.max_step / norm;
       // Projected step: the joint limits are a box, so clamping is the projection onto it.
       const Configuration next = (q + step).cwiseMax(lower).cwiseMin(upper);
       if ((next - q).squaredNorm() < 1e-24) return false;  // stuck on a limit or a minimum
-      q = next;
-      evaluate(q, pose, jac);
-      e = pose_error(target, pose);
+      evaluate(next, trial_pose, trial_jac);
+      const Eigen::Matrix<double, 6, 1> trial_e = pose_error(target, trial_pose);
+      const double trial_error = trial_e.squaredNorm();
+      if (trial_error < error) {
+        q = next;
+        jac = trial_jac;
+        e = trial_e;
+        error = trial_error;
+        adaptive = std::max(adaptive * kShrink, kMinDamping);
+      } else {
+        adaptive *= kGrow;
+        if (adaptive > kMaxDamping) return false;  // no descent direction left: a local minimum
+      }
     }
     return converged(e);
   }
