@@ -26,6 +26,23 @@ std::filesystem::path cache_path() {
   return std::filesystem::path(IGMP_TEST_TMP_DIR) / sj::kRightArmCapabilityMapFile;
 }
 
+// Under AddressSanitizer (about 3x slower) the map keeps the default resolution but draws fewer
+// samples, so the first run stays within a few minutes; recall is then not asserted.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+igmp::CapabilityMapSettings map_settings() {
+  igmp::CapabilityMapSettings s = sj::right_arm_capability_map_settings();
+  if (kSanitized) {
+    s.fk_samples = 8'000'000;
+    s.ik_attempts_per_voxel = 16;
+  }
+  return s;
+}
+
 const sj::Robot& robot() {
   static const sj::Robot r = sj::make_robot();
   return r;
@@ -33,7 +50,7 @@ const sj::Robot& robot() {
 
 const sj::CapabilityMapCacheResult& cached() {
   static const sj::CapabilityMapCacheResult result = [] {
-    auto r = sj::load_or_build_right_arm_capability_map(robot(), cache_path());
+    auto r = sj::load_or_build_right_arm_capability_map(robot(), cache_path(), map_settings());
     const auto& b = r.map.build_report();
     std::printf("SpaceJustin map: %s (%s); %zu voxels, %llu bins", r.loaded ? "loaded" : "built",
                 r.message.c_str(), r.map.occupied_voxels().size(),
@@ -54,9 +71,10 @@ TEST(SpaceJustinCapabilityMap, CacheIsReusedAndRebuiltWhenRejected) {
   EXPECT_TRUE(first.loaded || first.saved) << first.message;
   EXPECT_EQ(first.map.fingerprint(), igmp::kinematics_fingerprint(robot().right_arm));
   EXPECT_NE(first.map.fingerprint(), igmp::kinematics_fingerprint(robot().left_arm));
-  EXPECT_TRUE(first.map.settings().same_map_as(sj::right_arm_capability_map_settings()));
+  EXPECT_TRUE(first.map.settings().same_map_as(map_settings()));
   // A second request reads the file.
-  const auto again = sj::load_or_build_right_arm_capability_map(robot(), cache_path());
+  const auto again =
+      sj::load_or_build_right_arm_capability_map(robot(), cache_path(), map_settings());
   EXPECT_TRUE(again.loaded);
   EXPECT_TRUE(again.map == first.map);
   // A damaged copy is rejected and rebuilt; a coarse map keeps this part quick.
@@ -121,7 +139,7 @@ TEST(SpaceJustinCapabilityMap, PrecisionAndRecallAgainstIk) {
       tp, fp, fn, tn, precision, recall);
   EXPECT_GT(tp + fp, 50);  // enough positives for the estimate to mean something
   EXPECT_GE(precision, 0.90);
-  EXPECT_GE(recall, 0.35);  // measured ~0.45: FK + IK fill misses part of the boundary
+  if (!kSanitized) EXPECT_GE(recall, 0.5);  // FK + IK fill misses part of the boundary
 }
 
 TEST(SpaceJustinCapabilityMap, FilteringAroundTheSodaCanOnTheTable) {
