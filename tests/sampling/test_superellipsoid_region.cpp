@@ -87,6 +87,44 @@ TEST(SuperellipsoidRegion, AroundObjectUsesBoundingBoxAndStandoff) {
   }
 }
 
+// Two fingers on a hand whose approach axis is z: finger 0 mounted at z = 0.08 and turned
+// upside down (its fingertip points to -z), finger 1 at z = 0.10 pointing along +z; the fingertip
+// in the base frame is (j1, 0, 0.03 + 0.05 j0) with j0 in [0, 1].
+struct TwoFingerHand {
+  using FingerJoints = Eigen::Vector3d;
+  std::size_t finger_count() const { return 2; }
+  Eigen::Isometry3d finger_base(std::size_t i) const {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    if (i == 0) {
+      t.translation() = Vector3(0.0, 0.02, 0.08);
+      t.linear() = Eigen::AngleAxisd(kPi, Vector3::UnitX()).toRotationMatrix();
+    } else {
+      t.translation() = Vector3(0.01, -0.02, 0.10);
+    }
+    return t;
+  }
+  Eigen::Vector3d fingertip(std::size_t, const FingerJoints& j) const {
+    return {j(1), 0.0, 0.03 + 0.05 * j(0)};
+  }
+  Eigen::Vector3d force_direction(std::size_t, const FingerJoints&) const {
+    return Vector3::UnitX();
+  }
+  FingerJoints finger_lower_limits(std::size_t) const { return FingerJoints::Zero(); }
+  FingerJoints finger_upper_limits(std::size_t) const { return {1.0, 0.5, 0.2}; }
+  Eigen::Vector3d approach_axis() const { return Vector3::UnitZ() * 2.0; }  // normalised inside
+};
+
+TEST(SuperellipsoidRegion, HandStandoffFromTheHand) {
+  const igmp::HandStandoff standoff = igmp::hand_standoff(TwoFingerHand{});
+  EXPECT_NEAR(standoff.min, 0.08, 1e-15);         // nearest finger base along the approach
+  EXPECT_NEAR(standoff.max, 0.10 + 0.08, 1e-15);  // finger 1 stretched: 0.10 + 0.03 + 0.05
+  const auto region =
+      SuperellipsoidRegion::around_object(igmp::kSodaCanHalfExtents, igmp::kSodaCanShape, standoff);
+  EXPECT_NEAR(region.lower()(0), 0.033 + 0.08, 1e-15);
+  EXPECT_NEAR(region.upper()(2), 0.061 + 0.18, 1e-15);
+  EXPECT_THROW((void)igmp::hand_standoff(TwoFingerHand{}, 1), igmp::InvalidArgumentError);
+}
+
 TEST(SuperellipsoidRegion, OmegaFacingTheRobot) {
   // Circle in x-y (e2 = 1, a1 = a2 for the can): the point's azimuth is omega itself.
   auto region = SuperellipsoidRegion::around_object(igmp::kSodaCanHalfExtents, igmp::kSodaCanShape);

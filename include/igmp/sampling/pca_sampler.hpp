@@ -31,9 +31,10 @@ struct PcaSamplerSettings {
   /// Accepted samples needed before H leaves H_ini. Six points are the least that give a full-rank
   /// 5 x 5 covariance; 10 is chosen so that the first boxes are not shaped by a handful of points.
   std::size_t min_samples = 10;
-  /// The eigen-decomposition is recomputed every this many accepted samples. A 5 x 5 Jacobi
-  /// decomposition costs about a microsecond, so the default recomputes on every one
-  /// (the thesis' step 3 after each insertion).
+  /// The eigen-decomposition is recomputed every this many accepted samples. An accepted sample
+  /// with its 5 x 5 Jacobi decomposition costs ~2.4 us (CPU, 2-core VM) against ~0.2 us for a
+  /// rejected one, negligible next to the IK and collision checks every sample pays, so the
+  /// default recomputes on every one (the thesis' step 3 after each insertion).
   std::size_t recompute_interval = 1;
   /// Half-width of H along principal axis i is extension_factor * sqrt(lambda_i) (the thesis' "e
   /// proportional to the eigenvalues", section 4.1.1, taken on the standard deviation so it scales

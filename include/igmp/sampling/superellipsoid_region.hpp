@@ -6,10 +6,14 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
+#include <vector>
 
+#include "igmp/core/concepts.hpp"
 #include "igmp/core/error.hpp"
 #include "igmp/core/random.hpp"
 #include "igmp/core/types.hpp"
@@ -46,15 +50,57 @@ inline const Vector3 kSodaCanHalfExtents{0.033, 0.033, 0.061};
 /// Half extents of the shampoo bottle's bounding box (0.048 x 0.066 x 0.183 m; FACTS.md §3).
 inline const Vector3 kShampooBottleHalfExtents{0.024, 0.033, 0.0915};
 
-/// Distances from the object's bounding box to the hand (palm) frame origin that the region covers,
-/// along each object axis. [E] The defaults are an estimate for the DLR-HIT II hand (FACTS.md §2):
-/// the palm box is ~0.03 m thick, so the palm frame must stay a little more than its half
-/// thickness (0.015 m) off the object, and the fingers (0.105 m of links plus the tip) must still
-/// reach around it when flexed, which limits the standoff to roughly 0.12 m.
+/// Distances from the object's bounding box to the hand frame origin that the region covers,
+/// along each object axis. [E] The defaults suit a hand frame at the palm of a DLR-HIT II sized
+/// hand (FACTS.md §2): the palm box is ~0.03 m thick, so the palm frame must stay a little more
+/// than its half thickness (0.015 m) off the object, and the fingers (0.105 m of links plus the
+/// tip) must still reach around it when flexed, which limits the standoff to roughly 0.12 m. For a
+/// hand frame elsewhere (e.g. at the wrist, as SpaceJustin's) derive it with hand_standoff().
 struct HandStandoff {
   double min = 0.02;  ///< closest standoff [m], > 0
   double max = 0.12;  ///< farthest standoff [m], >= min
 };
+
+/// The standoff range of an igmp::Hand, measured along its approach axis from the hand frame
+/// origin: min = the nearest finger base (the front of the palm, which must stay off the object),
+/// max = the farthest any fingertip reaches over a grid of `steps_per_joint` values per finger
+/// joint. This is the thesis' "extension fixed off-line according to the size of the bounding box
+/// of the object and the hand" (section 4.1.1) made concrete, and the same reading the CAP-RRT
+/// hollow box uses (section 4.1.2), so both variants search the same shell. min is kept >= 1 mm
+/// and max > min. Throws when steps_per_joint < 2 or the hand has no fingers.
+template <Hand H>
+[[nodiscard]] HandStandoff hand_standoff(const H& hand, int steps_per_joint = 9) {
+  if (steps_per_joint < 2)
+    throw InvalidArgumentError("steps_per_joint",
+                               "must be >= 2, got " + std::to_string(steps_per_joint));
+  if (hand.finger_count() == 0) throw InvalidArgumentError("hand", "has no fingers");
+  const Vector3 approach = Vector3(hand.approach_axis()).normalized();
+  double nearest_base = std::numeric_limits<double>::infinity();
+  double farthest_tip = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hand.finger_count(); ++i) {
+    const Isometry3 hand_T_base = hand.finger_base(i);
+    nearest_base = std::min(nearest_base, hand_T_base.translation().dot(approach));
+    const typename H::FingerJoints lower = hand.finger_lower_limits(i);
+    const typename H::FingerJoints upper = hand.finger_upper_limits(i);
+    typename H::FingerJoints joints = lower;
+    // Odometer over the joint grid: digit k runs 0..steps-1 for joint k.
+    std::vector<int> digit(static_cast<std::size_t>(lower.size()), 0);
+    while (true) {
+      for (Eigen::Index k = 0; k < lower.size(); ++k)
+        joints(k) = lower(k) + (upper(k) - lower(k)) * digit[static_cast<std::size_t>(k)] /
+                                   (steps_per_joint - 1);
+      farthest_tip =
+          std::max(farthest_tip, (hand_T_base * hand.fingertip(i, joints)).dot(approach));
+      std::size_t k = 0;
+      while (k < digit.size() && ++digit[k] == steps_per_joint) digit[k++] = 0;
+      if (k == digit.size()) break;
+    }
+  }
+  HandStandoff standoff;
+  standoff.min = std::max(1e-3, nearest_base);
+  standoff.max = std::max(standoff.min + 1e-3, farthest_tip);
+  return standoff;
+}
 
 /// The goal region A of eq. (4.4) with the exponents of eq. (4.3).
 ///
