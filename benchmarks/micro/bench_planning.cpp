@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <ctime>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <vector>
 
@@ -43,6 +45,28 @@ std::vector<Q7> make_points(std::size_t n, bool random_walk, std::uint64_t seed)
   return points;
 }
 
+// The nodes of an RRT grown in the free box [-pi, pi]^7 (range 0.5), cached per size: the
+// distribution nearest-neighbour queries meet inside RRT-Connect.
+const std::vector<Q7>& rrt_tree_points(std::size_t n) {
+  static std::map<std::size_t, std::vector<Q7>> cache;
+  auto [it, inserted] = cache.try_emplace(n);
+  if (!inserted) return it->second;
+  igmp::Rng rng(5);
+  const Q7 lo = Q7::Constant(-std::numbers::pi), hi = Q7::Constant(std::numbers::pi);
+  igmp::KdTreeNearestNeighbors<Q7> nn;
+  std::vector<Q7>& points = it->second;
+  points.push_back(Q7::Zero());
+  nn.add(points[0], 0);
+  while (points.size() < n) {
+    const Q7 target = igmp::uniform_in_box(rng, lo, hi);
+    const Q7& from = points[nn.nearest(target)];
+    const double distance = (target - from).norm();
+    points.push_back(distance <= 0.5 ? target : Q7(from + (0.5 / distance) * (target - from)));
+    nn.add(points.back(), points.size() - 1);
+  }
+  return points;
+}
+
 std::vector<Q7> make_queries() {
   igmp::Rng rng(99);
   std::vector<Q7> queries;
@@ -70,10 +94,14 @@ struct PlainLinear {
   }
 };
 
+enum class Cloud { kUniform, kRandomWalk, kRrtTree };
+
 template <class NN>
-void nearest_query(benchmark::State& state, bool random_walk) {
+void nearest_query(benchmark::State& state, Cloud cloud) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const std::vector<Q7> points = make_points(n, random_walk, 7);
+  const std::vector<Q7> points = cloud == Cloud::kRrtTree
+                                     ? rrt_tree_points(n)
+                                     : make_points(n, cloud == Cloud::kRandomWalk, 7);
   const std::vector<Q7> queries = make_queries();
   NN nn;
   for (std::size_t i = 0; i < n; ++i) nn.add(points[i], i);
@@ -85,24 +113,28 @@ void nearest_query(benchmark::State& state, bool random_walk) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
-void BM_NearestKdTree(benchmark::State& s) {
-  nearest_query<igmp::KdTreeNearestNeighbors<Q7>>(s, false);
-}
-void BM_NearestBlockedLinear(benchmark::State& s) {
-  nearest_query<igmp::LinearNearestNeighbors<Q7>>(s, false);
-}
-void BM_NearestPlainLinear(benchmark::State& s) { nearest_query<PlainLinear>(s, false); }
+using KdTree = igmp::KdTreeNearestNeighbors<Q7>;
+using Blocked = igmp::LinearNearestNeighbors<Q7>;
+void BM_NearestKdTree(benchmark::State& s) { nearest_query<KdTree>(s, Cloud::kUniform); }
+void BM_NearestBlockedLinear(benchmark::State& s) { nearest_query<Blocked>(s, Cloud::kUniform); }
+void BM_NearestPlainLinear(benchmark::State& s) { nearest_query<PlainLinear>(s, Cloud::kUniform); }
 void BM_NearestKdTreeRandomWalk(benchmark::State& s) {
-  nearest_query<igmp::KdTreeNearestNeighbors<Q7>>(s, true);
+  nearest_query<KdTree>(s, Cloud::kRandomWalk);
 }
 void BM_NearestBlockedLinearRandomWalk(benchmark::State& s) {
-  nearest_query<igmp::LinearNearestNeighbors<Q7>>(s, true);
+  nearest_query<Blocked>(s, Cloud::kRandomWalk);
+}
+void BM_NearestKdTreeRrtTree(benchmark::State& s) { nearest_query<KdTree>(s, Cloud::kRrtTree); }
+void BM_NearestBlockedLinearRrtTree(benchmark::State& s) {
+  nearest_query<Blocked>(s, Cloud::kRrtTree);
 }
 BENCHMARK(BM_NearestKdTree)->Arg(1000)->Arg(10000)->Arg(100000);
 BENCHMARK(BM_NearestBlockedLinear)->Arg(1000)->Arg(10000)->Arg(100000);
 BENCHMARK(BM_NearestPlainLinear)->Arg(1000)->Arg(10000)->Arg(100000);
 BENCHMARK(BM_NearestKdTreeRandomWalk)->Arg(1000)->Arg(10000)->Arg(100000);
 BENCHMARK(BM_NearestBlockedLinearRandomWalk)->Arg(1000)->Arg(10000)->Arg(100000);
+BENCHMARK(BM_NearestKdTreeRrtTree)->Arg(1000)->Arg(10000)->Arg(100000);
+BENCHMARK(BM_NearestBlockedLinearRrtTree)->Arg(1000)->Arg(10000)->Arg(100000);
 
 // Building a kd-tree of n random-walk points, reported per inserted point.
 void BM_KdTreeInsert(benchmark::State& state) {
@@ -150,6 +182,13 @@ struct BoxWorld7 {
   }
 };
 
+// CPU time of this thread: on a shared machine wall time also counts the other users.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // One solve per benchmark iteration, a new seed each time; the median over the seeds is reported
 // as a counter (the distribution of RRT run times is skewed, so the mean alone misleads).
 void BM_RrtConnect7DBoxWorld(benchmark::State& state) {
@@ -158,19 +197,23 @@ void BM_RrtConnect7DBoxWorld(benchmark::State& state) {
   igmp::RrtConnect<Q7, BoxWorld7, decltype(motion)> rrt(Q7::Constant(-1.0), Q7::Constant(1.0),
                                                         world, motion, {0.3});
   const std::vector<Q7> goals{BoxWorld7::goal()};
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu_seconds;
   std::uint64_t seed = 0, solved = 0, checks_before = motion.state_checks();
   for (auto _ : state) {
     igmp::Rng rng(++seed);
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_seconds();
     const auto result =
         rrt.solve(BoxWorld7::start(), goals, igmp::StopCondition::iteration_limit(100000), rng);
+    cpu_seconds.push_back(thread_cpu_seconds() - c0);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     solved += result.status == igmp::Status::kSolved;
     benchmark::DoNotOptimize(result.path.data());
   }
   std::sort(seconds.begin(), seconds.end());
-  state.counters["median_us"] = 1e6 * seconds[seconds.size() / 2];
+  std::sort(cpu_seconds.begin(), cpu_seconds.end());
+  state.counters["median_wall_us"] = 1e6 * seconds[seconds.size() / 2];
+  state.counters["median_cpu_us"] = 1e6 * cpu_seconds[cpu_seconds.size() / 2];
   state.counters["success"] = static_cast<double>(solved) / static_cast<double>(seed);
   state.counters["checks_per_solve"] =
       static_cast<double>(motion.state_checks() - checks_before) / static_cast<double>(seed);

@@ -118,6 +118,16 @@ TEST(NearestNeighbors, KdTreeOnRandomWalkStaysExactAndShallow) {
   EXPECT_LE(nn.depth(), static_cast<std::size_t>(std::log(10000.0) / std::log(1.0 / 0.7)) + 1);
 }
 
+// Small buckets make deep trees: the same exactness with 16 points per leaf.
+TEST(NearestNeighbors, KdTreeWithSmallBucketsMatchesBruteForce) {
+  igmp::Rng rng(12);
+  const std::vector<Q7> points = uniform_points(rng, 5000);
+  KdTreeNearestNeighbors<Q7, 16> nn;
+  for (std::size_t i = 0; i < points.size(); ++i) nn.add(points[i], i);
+  EXPECT_GE(nn.depth(), 8u);
+  expect_matches_brute_force(nn, points, uniform_points(rng, 300));
+}
+
 // Sorted insertion is the classic worst case of an unbalanced kd-tree: the scapegoat rule must
 // keep the depth logarithmic.
 TEST(NearestNeighbors, KdTreeSortedInsertionStaysShallow) {
@@ -137,11 +147,12 @@ TEST(NearestNeighbors, KdTreeHandlesDuplicates) {
   using Q3 = Eigen::Vector3d;
   KdTreeNearestNeighbors<Q3> nn;
   std::vector<Q3> points;
-  for (int i = 0; i < 500; ++i) points.push_back(i % 5 == 0 ? Q3(1, 2, 3) : Q3(i, -i, 0.5 * i));
+  // 334 copies: more than a leaf holds (128), so the leaf must grow rather than split.
+  for (int i = 0; i < 1000; ++i) points.push_back(i % 3 == 0 ? Q3(1, 2, 3) : Q3(i, -i, 0.5 * i));
   for (std::size_t i = 0; i < points.size(); ++i) nn.add(points[i], i);
   std::vector<Neighbor> got;
   nn.within_radius(Q3(1, 2, 3), 0.0, got);
-  EXPECT_EQ(got.size(), 100u);
+  EXPECT_EQ(got.size(), 334u);
   igmp::Rng rng(3);
   std::vector<Q3> queries;
   for (int i = 0; i < 200; ++i)

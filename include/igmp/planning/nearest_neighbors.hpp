@@ -126,8 +126,9 @@ class LinearNearestNeighbors {
 
 /// Incremental bucket kd-tree with scapegoat rebalancing (see the file comment). Models
 /// igmp::NearestNeighbors. `kBucketSize` (a multiple of detail::kLane) is the leaf size at which a
-/// leaf splits; 32 measured best for 7-D.
-template <EigenVector Q, std::size_t kBucketSize = 32>
+/// leaf splits. 128 measured best for 7-D RRT trees of 1e3-1e5 nodes on this machine (16 was 1.5-2x
+/// slower, 32-512 within about 30 %: the scan is cheap, tree descents are not).
+template <EigenVector Q, std::size_t kBucketSize = 128>
 class KdTreeNearestNeighbors {
   static_assert(kBucketSize >= 2 * detail::kLane && kBucketSize % detail::kLane == 0,
                 "kBucketSize must be a multiple of detail::kLane and at least two lanes");
