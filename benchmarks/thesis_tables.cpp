@@ -25,6 +25,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -342,9 +343,10 @@ class Bench {
                             has(options_.planners, "sequential-ompl") ||
                             has(options_.tables, "geometry") || has(options_.tables, "phases") ||
                             has(options_.tables, "core");
-    s.capability_map_progress = [](double f) {
-      std::cerr << "\rbuilding the capability map: " << std::fixed << std::setprecision(0)
-                << 100.0 * f << " %" << std::flush;
+    s.capability_map_progress = [](const CapabilityMapProgress& p) {
+      std::cerr << "\rbuilding the capability map: phase " << static_cast<int>(p.phase) << " "
+                << p.done << "/" << p.total << " (" << std::fixed << std::setprecision(0)
+                << p.elapsed_seconds << " s)" << std::flush;
     };
     return s;
   }
@@ -414,13 +416,16 @@ class Bench {
 
   /// The CAP-RRT hand-position sampler for a cell, built as PlanningProblem builds it (the
   /// capability map filtered once around the object, section 4.1.2).
-  auto make_cap_sampler(const spacejustin::PlanningProblem& problem) const {
+  std::unique_ptr<CapabilitySampler> make_cap_sampler(
+      const spacejustin::PlanningProblem& problem) const {
     const spacejustin::Scene& scene = problem.scene();
-    const auto& map = *context_.capability_map();
-    return CapabilitySampler<spacejustin::RightArmCapabilityMap>(
-        map, scene.world_T_object,
-        filter_goal_region(map, scene.world_T_object, 0.5 * scene.object_dimensions.size,
-                           problem.settings().capability_filter));
+    const Eigen::Vector3d half = 0.5 * scene.object_dimensions.size;
+    const HollowBoxSettings region =
+        spacejustin::hollow_box_settings(context_.robot().hand, Eigen::AlignedBox3d(-half, half),
+                                         problem.settings().capability_filter_resolution);
+    return std::make_unique<CapabilitySampler>(*context_.capability_map(),
+                                               Eigen::Isometry3d::Identity(), scene.world_T_object,
+                                               region, problem.settings().capability_sampler);
   }
 
   Record& run_sequential(Record& r, SceneCell cell, GeometryDetail detail, std::uint64_t seed) {
@@ -430,7 +435,7 @@ class Bench {
     baselines::FingerSetChecker checker(problem.checker());
     auto sampler = make_cap_sampler(problem);
     const spacejustin::Robot& robot = context_.robot();
-    baselines::GoalSearch search(robot.right_arm, context_.ik(), robot.hand, checker, sampler,
+    baselines::GoalSearch search(robot.right_arm, context_.ik(), robot.hand, checker, *sampler,
                                  problem.evaluator(), problem.scene().world_T_object,
                                  problem.settings().planner);
     baselines::SequentialSettings ss;
@@ -466,7 +471,7 @@ class Bench {
     baselines::FingerSetChecker checker(problem.checker());
     auto sampler = make_cap_sampler(problem);
     const spacejustin::Robot& robot = context_.robot();
-    baselines::GoalSearch search(robot.right_arm, context_.ik(), robot.hand, checker, sampler,
+    baselines::GoalSearch search(robot.right_arm, context_.ik(), robot.hand, checker, *sampler,
                                  problem.evaluator(), problem.scene().world_T_object,
                                  problem.settings().planner);
     const Q start = robot.right_arm.home();

@@ -56,14 +56,14 @@ struct GoalSearchStatistics {
 /// One hand-pose attempt of thesis Alg. 2 with the integrated planner's components (see
 /// GraspMotionPlanner::find_goal, which this mirrors step by step). Holds references.
 template <Kinematics Arm, class Ik, Hand H, class Checker, HandPositionSampler Sampler,
-          GoalEvaluator Evaluator>
+          class Evaluator>
 class GoalSearch {
  public:
   using Q = typename Arm::Configuration;
   using F = typename H::FingerJoints;
 
   GoalSearch(const Arm& arm, const Ik& ik, const H& hand, Checker& checker, Sampler& sampler,
-             const Evaluator& evaluator, const Eigen::Isometry3d& world_T_object,
+             Evaluator& evaluator, const Eigen::Isometry3d& world_T_object,
              const GraspMotionPlannerSettings& settings)
       : arm_(arm),
         ik_(ik),
@@ -123,7 +123,14 @@ class GoalSearch {
       return std::nullopt;
     }
     std::size_t reaching = 0;
-    std::optional<Grasp> grasp = evaluator_.evaluate(object_T_hand, rng, reaching, st.phases);
+    std::optional<Grasp> grasp;
+    if constexpr (requires { evaluator_.evaluate(object_T_hand, rng, reaching, st.phases); }) {
+      grasp = evaluator_.evaluate(object_T_hand, rng, reaching, st.phases);
+    } else {  // igmp::GraspEvaluator: Alg. 3 in one call, booked as the ICR phase
+      auto scope = st.phases.scope(Phase::kIcr);
+      grasp = evaluator_.evaluate(object_T_hand, rng);
+      reaching = evaluator_.last_report().reaching_fingers;
+    }
     sampler_.feedback(reaching >= 2);
     if (!grasp || grasp->icr_quality < settings_.min_icr_quality) {
       ++st.grasp_rejections;
@@ -155,7 +162,7 @@ class GoalSearch {
   const H& hand_;
   Checker& checker_;
   Sampler& sampler_;
-  const Evaluator& evaluator_;
+  Evaluator& evaluator_;
   Eigen::Isometry3d world_T_object_;
   GraspMotionPlannerSettings settings_;
 };
