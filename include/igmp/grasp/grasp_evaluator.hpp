@@ -112,10 +112,10 @@ struct GraspEvaluationReport {
   /// 6-D hull computations (the ICR step's prototype hull, plus one for the final contacts when
   /// the collision search moved them).
   std::size_t hull_evaluations = 0;
-  /// Whether the prototype search ended inside (force closure by the minimum-norm test).
-  bool prototype_inside = false;
-  /// Objective of the final prototype: -(net normal-wrench imbalance) when inside, else -(the
-  /// distance of the origin from the shrunk wrench hull); see GraspEvaluator.
+  /// Shrink level the final prototype reached (-1: not force closure by the minimum-norm test;
+  /// 0, 1, 2: the origin stays inside the wrench hull shrunk by 0.1 %, 25 %, 50 %).
+  int prototype_level = -1;
+  /// Tie-break score of the final prototype within its level (see GraspEvaluator).
   double prototype_objective = -std::numeric_limits<double>::infinity();
   /// Q_ICR of the regions (0 before the ICR step).
   double icr_quality = 0.0;
@@ -132,15 +132,17 @@ struct GraspEvaluationReport {
 ///    reaching ones (at most max_fingers, those with most reachable points first). Start: for each
 ///    active finger the reachable point closest to the centroid of its reachable set (central
 ///    points leave the most room for a region and sit away from the workspace rim). Score of a
-///    candidate: its primitive wrenches are shrunk by 0.1 % toward their centroid and Wolfe's
-///    minimum-norm-point algorithm gives the distance d of the origin from their hull; d = 0 means
-///    the origin lies inside the shrunk hull, hence strictly inside the real one (force closure;
-///    the shrink rejects grasps whose origin sits on the hull boundary). Candidates inside beat
-///    those outside; outside ones rank by -d (the search is guided toward force closure), inside
-///    ones by -B, B = |sum f_i|^2 + |sum tau_i|^2 the imbalance of unit inward normal forces
-///    (f_i = -n_i, tau_i = (p_i - ref) x f_i / lambda): balanced, opposing normals give large
-///    epsilon quality, and B costs nothing next to a 6-D hull (one hull of five contacts costs
-///    milliseconds, the whole search of 24 proposals about as much as one hull). Then randomised
+///    candidate, computed with Wolfe's minimum-norm-point algorithm (the distance from the origin
+///    to the hull of a point set, tens of microseconds for 45 wrenches; a 6-D hull of five
+///    contacts costs milliseconds): the primitive wrenches are shrunk toward their centroid by
+///    0.1 %, 25 % and 50 %; the level is the deepest shrink whose hull still holds the origin.
+///    Level 0 already means force closure (the origin is strictly inside the real hull; the
+///    shrink rejects an origin on the boundary); deeper levels mean the origin sits deep inside
+///    relative to the hull's size, a scale-free stand-in for the epsilon quality. Higher level
+///    wins; ties go, outside, to the smaller origin distance from the 0.1 %-shrunk hull (so the
+///    search is guided toward force closure) and, inside, to the smaller origin distance from
+///    the hull of the contacts' pure normal wrenches (how nearly the grasp balances without
+///    friction: opposing, well-spread contacts). Then randomised
 ///    first-improvement hill climbing with the caller's rng: pick an active finger uniformly,
 ///    propose a uniformly drawn reachable point of it, keep it when the score improves. Stops after
 ///    prototype_budget scored proposals, or after prototype_patience non-improving proposals in a
@@ -337,23 +339,33 @@ class GraspEvaluator {
     }
   }
 
-  /// Score of a candidate prototype (step 2 of the class comment): {inside, value}.
+  /// Score of a candidate prototype (step 2 of the class comment).
   struct Score {
-    bool inside = false;
+    /// Deepest shrink level (index into kShrinkLevels) whose hull still holds the origin; -1 none.
+    int level = -1;
+    /// Tie-break within a level: -(origin distance from the least-shrunk hull) when level is -1,
+    /// else -(origin distance from the hull of the normal wrenches).
     double value = -std::numeric_limits<double>::infinity();
+    [[nodiscard]] bool inside() const noexcept { return level >= 0; }
     [[nodiscard]] bool better_than(const Score& o) const noexcept {
-      if (inside != o.inside) return inside;
+      if (level != o.level) return level > o.level;
       return value > o.value;
     }
   };
+
+  /// Shrink factors of the primitive wrenches toward their centroid. Level 0 (0.1 %) rejects an
+  /// origin on the hull boundary; deeper levels measure how far inside the origin sits relative
+  /// to the hull's size (a cheap, scale-free stand-in for the epsilon quality).
+  static constexpr std::array<double, 3> kShrinkLevels = {1e-3, 0.25, 0.5};
 
   Score score(std::span<const std::uint32_t> contacts) {
     ++report_.search_evaluations;
     const FrictionCone& cone = analyzer_.cone();
     const auto per = static_cast<std::size_t>(cone.wrenches_per_contact());
     wrenches_.resize(contacts.size() * per);
+    shrunk_.resize(wrenches_.size());
+    normal_wrenches_.resize(contacts.size());
     Wrench centroid = Wrench::Zero();
-    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
     const Eigen::Vector3d& ref = shell_->reference_point();
     const double lambda = shell_->torque_length();
     for (std::size_t c = 0; c < contacts.size(); ++c) {
@@ -363,16 +375,25 @@ class GraspEvaluator {
         centroid += wrenches_[c * per + j];
       }
       const Eigen::Vector3d f = -shell_->normal(contacts[c]);
-      force += f;
-      torque += (shell_->point(contacts[c]) - ref).cross(f) / lambda;
+      normal_wrenches_[c].template head<3>() = f;
+      normal_wrenches_[c].template tail<3>() = (shell_->point(contacts[c]) - ref).cross(f) / lambda;
     }
     centroid /= static_cast<double>(wrenches_.size());
-    constexpr double kShrink = 1e-3;
-    for (Wrench& w : wrenches_) w = centroid + (1.0 - kShrink) * (w - centroid);
-    const detail::ReachMinNorm distance = detail::reach_min_norm_distance(wrenches_);
-    if (distance.converged && distance.distance == 0.0)
-      return {true, -(force.squaredNorm() + torque.squaredNorm())};
-    return {false, -distance.distance};
+    Score result;
+    for (std::size_t level = 0; level < kShrinkLevels.size(); ++level) {
+      const double keep = 1.0 - kShrinkLevels[level];
+      for (std::size_t k = 0; k < wrenches_.size(); ++k)
+        shrunk_[k] = centroid + keep * (wrenches_[k] - centroid);
+      const detail::ReachMinNorm distance = detail::reach_min_norm_distance(shrunk_);
+      const bool inside = distance.converged && distance.distance == 0.0;
+      if (!inside) {
+        if (level == 0) result.value = -distance.distance;
+        break;
+      }
+      result.level = static_cast<int>(level);
+    }
+    if (result.inside()) result.value = -detail::reach_min_norm_distance(normal_wrenches_).distance;
+    return result;
   }
 
   /// Step 2 of the class comment. Leaves the prototype in current_; true when inside.
@@ -402,7 +423,7 @@ class GraspEvaluator {
     for (std::size_t proposals = 0;
          proposals < max_proposals && report_.search_evaluations < settings_.prototype_budget;
          ++proposals) {
-      if (value.inside && stale >= settings_.prototype_patience) break;
+      if (value.inside() && stale >= settings_.prototype_patience) break;
       const auto a = static_cast<std::size_t>(uniform_index(rng, m));
       const auto& points = reachable_.fingers[active_[a]];
       const std::uint32_t proposal = points[uniform_index(rng, points.size())].point;
@@ -421,9 +442,9 @@ class GraspEvaluator {
         ++stale;
       }
     }
-    report_.prototype_inside = value.inside;
+    report_.prototype_level = value.level;
     report_.prototype_objective = value.value;
-    return value.inside;
+    return value.inside();
   }
 
   /// Voxel of `point` in the reachable list of `finger` (sorted by point), or kEmpty.
@@ -557,7 +578,7 @@ class GraspEvaluator {
   ReachablePoints reachable_;
   std::vector<std::size_t> active_;
   std::vector<std::uint32_t> current_, trial_, chosen_;
-  std::vector<Wrench> wrenches_;
+  std::vector<Wrench> wrenches_, shrunk_, normal_wrenches_;
   std::vector<std::vector<std::uint32_t>> candidates_;
   std::vector<Joints> joints_;
   std::vector<std::size_t> slot_of_, posture_;

@@ -50,9 +50,10 @@ concept HandWithOpenPosture = Hand<H> && requires(const H& h, std::size_t i) {
 
 /// Sizes of the hand's collision model.
 struct HandCollisionSettings {
-  /// Phalanx capsule radius [m]. [E] The DLR-HIT II phalanges are about 2 cm wide; 8 mm keeps
-  /// neighbouring straight fingers (about 2.7 cm apart) free of each other.
-  double link_radius = 0.008;
+  /// Capsule radii of the proximal, medial and distal phalanges [m]. [E] The values of the
+  /// SpaceJustin collision model (models/spacejustin/collision_model.hpp), so a finger
+  /// configuration accepted here is also apart there. A hand without link poses uses the first.
+  std::array<double, 3> link_radii = {0.0105, 0.0100, 0.0095};
   /// Fingertip sphere radius [m], used when the hand has no `fingertip_radius()`.
   double fingertip_radius = 0.01;
   /// Gap that must remain between two bodies for them to count as apart [m].
@@ -97,10 +98,13 @@ class HandCollisionModel {
   /// valid and half extents > 0 when `has_palm`.
   explicit HandCollisionModel(const H& hand, const HandCollisionSettings& settings = {})
       : hand_(&hand), settings_(settings) {
-    require_finite(settings.link_radius, "settings.link_radius");
-    if (settings.link_radius < 0.0)
-      throw InvalidArgumentError("settings.link_radius",
-                                 "must be >= 0, got " + std::to_string(settings.link_radius));
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::string name = "settings.link_radii[" + std::to_string(k) + "]";
+      require_finite(settings.link_radii[k], name);
+      if (settings.link_radii[k] < 0.0)
+        throw InvalidArgumentError(name,
+                                   "must be >= 0, got " + std::to_string(settings.link_radii[k]));
+    }
     require_finite(settings.clearance, "settings.clearance");
     if (settings.clearance < 0.0)
       throw InvalidArgumentError("settings.clearance",
@@ -138,21 +142,21 @@ class HandCollisionModel {
     FingerShape shape;
     const Eigen::Isometry3d mount = hand_->finger_base(i);
     const Eigen::Vector3d tip = mount * Eigen::Vector3d(hand_->fingertip(i, joints));
-    const double r = settings_.link_radius;
+    const auto& r = settings_.link_radii;
     if constexpr (HandWithLinkPoses<H>) {
       std::array<Eigen::Isometry3d, 3> links;
       hand_->finger_link_poses(i, joints, links);
       const Eigen::Vector3d p0 = mount * links[0].translation();
       const Eigen::Vector3d p1 = mount * links[1].translation();
       const Eigen::Vector3d p2 = mount * links[2].translation();
-      shape.capsules[0] = {p0, p1, r};
-      shape.capsules[1] = {p1, p2, r};
-      shape.capsules[2] = {p2, tip, r};
+      shape.capsules[0] = {p0, p1, r[0]};
+      shape.capsules[1] = {p1, p2, r[1]};
+      shape.capsules[2] = {p2, tip, r[2]};
       shape.capsules[3] = {tip, tip, tip_radius_};
       shape.count = 4;
       shape.palm_exempt = 1;
     } else {
-      shape.capsules[0] = {mount.translation(), tip, r};
+      shape.capsules[0] = {mount.translation(), tip, r[0]};
       shape.capsules[1] = {tip, tip, tip_radius_};
       shape.count = 2;
       shape.palm_exempt = 1;
