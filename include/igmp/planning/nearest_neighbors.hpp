@@ -16,9 +16,11 @@
 /// - LinearNearestNeighbors: the same SoA lanes as one flat array, scanned entirely. It is as fast
 ///   as the kd-tree up to about 1e3 points and the reference the kd-tree is benchmarked against.
 /// Why not only a fast scan: a scan is linear in n per query, so an RRT of 1e5 nodes would spend
-/// O(n^2) in total; on this machine (benchmarks/micro/bench_planning.cpp, 7-D uniform points) a
-/// kd-tree query at 1e5 points costs ~12 us against ~150 us for the SoA scan and ~165 us for a
-/// plain loop over std::vector. Queries allocate nothing (k-nearest and radius queries write into
+/// O(n^2) in total. On this 2-core machine (benchmarks/micro/bench_planning.cpp, 7-D, CPU time,
+/// heavily shared) a query at 1e5 points took ~10-12 us in the kd-tree against 150-190 us for the
+/// SoA scan or a plain loop over std::vector; at 1e3 all three take ~1.2-2 us. The SoA scan beat
+/// the plain loop by up to 1.6x in isolation, within noise under load. Queries allocate nothing
+/// (k-nearest and radius queries write into
 /// the caller's vector).
 #pragma once
 
