@@ -20,8 +20,7 @@
 /// heavily shared) a query at 1e5 points took ~10-12 us in the kd-tree against 150-190 us for the
 /// SoA scan or a plain loop over std::vector; at 1e3 all three take ~1.2-2 us. The SoA scan beat
 /// the plain loop by up to 1.6x in isolation, within noise under load. Queries allocate nothing
-/// (k-nearest and radius queries write into
-/// the caller's vector).
+/// (k-nearest and radius queries write into the caller's vector).
 #pragma once
 
 #include <Eigen/Core>
