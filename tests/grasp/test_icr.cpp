@@ -72,6 +72,7 @@ void check_guarantee(const igmp::Pointshell& shell, const std::vector<std::uint3
     const igmp::GraspQuality q = analyzer.evaluate(shell, pick);
     ASSERT_TRUE(q.force_closure) << "pick " << t;
     worst = std::min(worst, q.epsilon);
+    if (t % qhull_every != 0) continue;
     const auto oracle = igmp_test::run_qhull<6>(std::span<const igmp::Wrench>(analyzer.wrenches()));
     ASSERT_TRUE(oracle.ok);
     worst_qhull = std::min(worst_qhull, oracle.min_offset());

@@ -140,10 +140,15 @@ class ConvexHull {
     bool alive;
   };
 
+  // An entry of the sub-ridge table, keyed by two independent order-independent 64-bit hashes
+  // of the sub-ridge's vertices other than the apex (sums of per-point splitmix64 values): a
+  // false match needs both to collide, ~2^-128 per pair, so the vertex sets are not compared.
   struct SubRidge {
-    std::uint64_t hash;
-    std::uint32_t facet;  // kNone = empty slot
-    int slot;
+    std::uint64_t hash_a;
+    std::uint64_t hash_b;
+    std::uint32_t facet;
+    std::uint32_t slot;
+    std::uint32_t stamp;  // the entry is occupied when stamp == the current stamp_
   };
 
   static std::uint64_t mix(std::uint64_t x) noexcept {  // splitmix64 finaliser
@@ -151,17 +156,6 @@ class ConvexHull {
     x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
     x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
     return x ^ (x >> 31);
-  }
-  // Whether a's vertices without a.v[ja] equal b's without b.v[jb] (both contain the apex).
-  static bool same_sub_ridge(const WorkFacet& a, int ja, const WorkFacet& b, int jb,
-                             std::uint32_t apex) noexcept {
-    for (int m = 0; m < D; ++m) {
-      if (m == ja || a.v[m] == apex) continue;
-      bool found = false;
-      for (int k = 0; k < D && !found; ++k) found = k != jb && b.v[k] == a.v[m];
-      if (!found) return false;
-    }
-    return true;
   }
 
   [[nodiscard]] double distance(const WorkFacet& f, std::uint32_t p) const noexcept {
@@ -190,6 +184,7 @@ class ConvexHull {
   std::vector<std::uint32_t> stack_;
   std::vector<std::uint32_t> created_;
   std::vector<SubRidge> table_;
+  std::vector<std::uint64_t> hash_a_, hash_b_;  // per point
 
   std::vector<Facet> facets_;
   std::vector<std::uint32_t> vertices_;
@@ -253,6 +248,15 @@ HullStatus ConvexHull<D>::compute(std::span<const Point> points) {
   }
 
   next_.assign(points.size(), kNone);
+  if (hash_a_.size() < points.size()) {
+    const std::size_t old = hash_a_.size();
+    hash_a_.resize(points.size());
+    hash_b_.resize(points.size());
+    for (std::size_t i = old; i < points.size(); ++i) {
+      hash_a_[i] = mix(i);
+      hash_b_[i] = mix(i ^ 0x5bd1e9955bd1e995ull);
+    }
+  }
   for (std::uint32_t p = 0; p < points.size(); ++p) {
     if (std::find(simplex.begin(), simplex.end(), p) != simplex.end()) continue;
     for (std::uint32_t f = 0; f <= static_cast<std::uint32_t>(D); ++f) {
@@ -340,42 +344,45 @@ bool ConvexHull<D>::make_plane(WorkFacet& f) const {
   const auto& pts = points_;
   // Null vector of the (D-1) x D matrix of edge vectors, by Gaussian elimination with complete
   // pivoting (stable for the thin simplices that near-degenerate wrench sets produce).
-  Eigen::Matrix<double, D - 1, D> a;
+  std::array<std::array<double, D>, D - 1> a;  // rows: edge vectors, columns permuted in place
+  std::array<int, D> column;                   // column[c]: coordinate held in column c
   const Point& origin = pts[f.v[0]];
-  for (int r = 0; r < D - 1; ++r) a.row(r) = (pts[f.v[r + 1]] - origin).transpose();
-  std::array<int, D> column;
+  for (int r = 0; r < D - 1; ++r)
+    for (int c = 0; c < D; ++c) a[r][c] = pts[f.v[r + 1]](c) - origin(c);
   for (int c = 0; c < D; ++c) column[c] = c;
   double max_pivot = 0.0;
   for (int k = 0; k < D - 1; ++k) {
     int pr = k, pc = k;
     double best = -1.0;
     for (int r = k; r < D - 1; ++r)
-      for (int c = k; c < D; ++c) {
-        const double v = std::abs(a(r, column[c]));
-        if (v > best) {
-          best = v;
+      for (int c = k; c < D; ++c)
+        if (std::abs(a[r][c]) > best) {
+          best = std::abs(a[r][c]);
           pr = r;
           pc = c;
         }
-      }
     if (k == 0) max_pivot = best;
     if (!(best > 1e-14 * max_pivot) || !(best > 0.0)) return false;
-    a.row(k).swap(a.row(pr));
-    std::swap(column[k], column[pc]);
+    std::swap(a[k], a[pr]);
+    if (pc != k) {
+      for (int r = 0; r < D - 1; ++r) std::swap(a[r][k], a[r][pc]);
+      std::swap(column[k], column[pc]);
+    }
     for (int r = k + 1; r < D - 1; ++r) {
-      const double factor = a(r, column[k]) / a(k, column[k]);
-      if (factor == 0.0) continue;
-      for (int c = k; c < D; ++c) a(r, column[c]) -= factor * a(k, column[c]);
+      const double factor = a[r][k] / a[k][k];
+      for (int c = k; c < D; ++c) a[r][c] -= factor * a[k][c];
     }
   }
-  // Free variable: the last permuted column = 1; back-substitute the pivots.
-  Point n = Point::Zero();
-  n(column[D - 1]) = 1.0;
+  // Free variable: the last column = 1; back-substitute the pivots (upper triangular now).
+  std::array<double, D> y{};
+  y[D - 1] = 1.0;
   for (int k = D - 2; k >= 0; --k) {
     double s = 0.0;
-    for (int c = k + 1; c < D; ++c) s += a(k, column[c]) * n(column[c]);
-    n(column[k]) = -s / a(k, column[k]);
+    for (int c = k + 1; c < D; ++c) s += a[k][c] * y[c];
+    y[k] = -s / a[k][k];
   }
+  Point n;
+  for (int c = 0; c < D; ++c) n(column[c]) = y[c];
   const double norm = n.norm();
   if (!(norm > 0.0) || !std::isfinite(norm)) return false;
   n /= norm;
@@ -398,19 +405,27 @@ bool ConvexHull<D>::plane_from_ridge(WorkFacet& n, const WorkFacet& f, const Wor
   // (d_f > 0 >= d_g, so both weights are >= 0 and the result faces outward). O(D) instead of an
   // elimination; accepted only if the facet's vertices fit the plane to rounding, else the caller
   // falls back to make_plane().
-  Point v = f.apex_distance * g.normal - g.apex_distance * f.normal;
-  const double norm = v.norm();
-  if (!(norm > 1e-3 * (f.apex_distance - g.apex_distance))) return false;
-  v /= norm;
+  const double df = f.apex_distance, dg = g.apex_distance;
+  Point v;
+  double norm2 = 0.0;
+  for (int c = 0; c < D; ++c) {
+    v(c) = df * g.normal(c) - dg * f.normal(c);
+    norm2 += v(c) * v(c);
+  }
+  const double scale = df - dg;
+  if (!(norm2 > 1e-6 * scale * scale)) return false;
+  v *= 1.0 / std::sqrt(norm2);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0.0;
   for (int k = 0; k < D; ++k) {
-    const double d = v.dot(points_[n.v[k]]);
+    const Point& x = points_[n.v[k]];
+    double d = 0.0;
+    for (int c = 0; c < D; ++c) d += v(c) * x(c);
     lo = std::min(lo, d);
     hi = std::max(hi, d);
     sum += d;
   }
   if (!(hi - lo <= 1e-3 * tolerance_)) return false;
-  const double b = sum / D;
+  const double b = sum * (1.0 / D);
   if (!(v.dot(interior_) < b)) return false;
   n.normal = v;
   n.offset = b;
@@ -454,6 +469,7 @@ bool ConvexHull<D>::add_point(std::uint32_t apex_facet) {
   const std::uint32_t p = pool_[apex_facet].furthest;
   if (++stamp_ == 0) {  // stamp wrapped: reset all marks
     for (auto& f : pool_) f.mark = 0;
+    for (auto& e : table_) e.stamp = 0;
     stamp_ = 1;
   }
   // Visible region: facets connected to apex_facet that see p beyond the tolerance.
@@ -506,25 +522,28 @@ bool ConvexHull<D>::add_point(std::uint32_t apex_facet) {
   // open-addressing table keyed by an order-independent hash of the sub-ridge's other vertices.
   std::size_t table_size = 16;
   while (table_size < 2 * (D - 1) * created_.size()) table_size *= 2;
-  if (table_.size() < table_size) table_.resize(table_size);
-  std::fill(table_.begin(), table_.begin() + static_cast<std::ptrdiff_t>(table_size),
-            SubRidge{0, kNone, 0});
+  if (table_.size() < table_size) table_.resize(table_size, SubRidge{0, 0, kNone, 0, 0});
   const std::uint64_t mask = table_size - 1;
   std::size_t links = 0;
   for (const std::uint32_t nf : created_) {
-    std::uint64_t total = 0;
-    for (int m = 0; m < D; ++m) total += mix(pool_[nf].v[m]);
-    total -= mix(p);
+    std::uint64_t total_a = 0, total_b = 0;
+    for (int m = 0; m < D; ++m) {
+      total_a += hash_a_[pool_[nf].v[m]];
+      total_b += hash_b_[pool_[nf].v[m]];
+    }
+    total_a -= hash_a_[p];
+    total_b -= hash_b_[p];
     for (int j = 0; j < D; ++j) {
-      if (pool_[nf].v[j] == p) continue;
-      const std::uint64_t h = total - mix(pool_[nf].v[j]);
-      for (std::uint64_t slot = h & mask;; slot = (slot + 1) & mask) {
+      const std::uint32_t vj = pool_[nf].v[j];
+      if (vj == p) continue;
+      const std::uint64_t ha = total_a - hash_a_[vj], hb = total_b - hash_b_[vj];
+      for (std::uint64_t slot = ha & mask;; slot = (slot + 1) & mask) {
         SubRidge& e = table_[slot];
-        if (e.facet == kNone) {
-          e = SubRidge{h, nf, j};
+        if (e.stamp != stamp_) {
+          e = SubRidge{ha, hb, nf, static_cast<std::uint32_t>(j), stamp_};
           break;
         }
-        if (e.hash == h && same_sub_ridge(pool_[e.facet], e.slot, pool_[nf], j, p)) {
+        if (e.hash_a == ha && e.hash_b == hb) {
           if (pool_[e.facet].nb[e.slot] != kNone) return false;  // a third facet on one sub-ridge
           pool_[e.facet].nb[e.slot] = nf;
           pool_[nf].nb[j] = e.facet;

@@ -17,9 +17,13 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "igmp/core/types.hpp"
@@ -119,6 +123,15 @@ class IcrComputer {
 
  private:
   void build_search_zones();
+  // |x - v_z|, the distance of a wrench from zone z's vertex.
+  [[nodiscard]] double distance_to_vertex(std::uint32_t z, const double* x) const noexcept {
+    double d2 = 0.0;
+    for (int c = 0; c < 6; ++c) {
+      const double e = x[c] - zone_vertex_[z](c);
+      d2 += e * e;
+    }
+    return std::sqrt(d2);
+  }
   void grow(const Pointshell& shell, std::size_t finger, std::uint32_t seed, bool restricted);
 
   IcrSettings settings_;
@@ -128,10 +141,16 @@ class IcrComputer {
   double prototype_quality_ = 0.0;
   double radius_ = 0.0;
 
-  // Search zones: zone z owns normals [zone_offsets_[z], zone_offsets_[z + 1]); finger k owns
+  // Search zones: zone z owns constraints [zone_offsets_[z], zone_end_[z]) (normal c is
+  // zone_normals_[6c .. 6c + 6), its facet's offset zone_constraint_offset_[c]); finger k owns
   // zones [finger_zone_offsets_[k], finger_zone_offsets_[k + 1]). zone_slot_[z] is the cone
   // column of the zone's vertex, tried first (nearby points tend to pass with the same edge).
-  std::vector<Wrench> zone_normals_;
+  std::vector<double> zone_normals_;
+  std::vector<double> zone_constraint_offset_;
+  std::vector<std::pair<double, std::uint32_t>> zone_order_;
+  std::vector<Wrench> zone_vertex_;
+  std::vector<std::uint32_t> zone_end_, zone_fill_,
+      zone_of_wrench_;  // the hull vertex (prototype wrench) of each zone
   std::vector<std::uint32_t> zone_offsets_;
   std::vector<std::uint32_t> zone_slot_;
   std::vector<std::uint32_t> finger_zone_offsets_;
@@ -202,41 +221,92 @@ inline IcrStatus IcrComputer::compute(const Pointshell& shell,
 inline void IcrComputer::build_search_zones() {
   const ConvexHull<6>& hull = analyzer_.hull();
   const auto m = static_cast<std::uint32_t>(analyzer_.cone().wrenches_per_contact());
-  zone_normals_.clear();
-  zone_offsets_.clear();
-  zone_slot_.clear();
-  finger_zone_offsets_.assign(finger_count_ + 1, 0);
-  zone_offsets_.push_back(0);
   const auto facets = hull.facets();
-  // Hull vertices are sorted by wrench index, hence grouped by finger.
+  const auto vertices = hull.vertices();
+  // A flat face of the hull is triangulated into several facets with the same hyperplane; one
+  // constraint per hyperplane suffices (the normals agree to rounding, <= 1e-13, far inside the
+  // 1e-12 slack of the guarantee). Constraints are ordered by offset, nearest facets first (the
+  // shortcut in passes() relies on it). One global sort of the facets, then a counting pass.
+  constexpr double kSameHyperplane = 1e-13;
+  zone_order_.clear();
+  for (std::uint32_t f = 0; f < facets.size(); ++f) zone_order_.emplace_back(facets[f].offset, f);
+  std::sort(zone_order_.begin(), zone_order_.end());
+  // Zone z belongs to hull vertex vertices[z]; capacity = its incident facet count.
+  zone_of_wrench_.assign(analyzer_.wrenches().size(), 0);
+  zone_offsets_.assign(vertices.size() + 1, 0);
+  for (std::uint32_t z = 0; z < vertices.size(); ++z) {
+    zone_of_wrench_[vertices[z]] = z;
+    zone_offsets_[z + 1] =
+        zone_offsets_[z] + static_cast<std::uint32_t>(hull.facets_of_vertex(vertices[z]).size());
+  }
+  zone_normals_.resize(6 * std::size_t{zone_offsets_.back()});
+  zone_constraint_offset_.resize(zone_offsets_.back());
+  zone_fill_.assign(zone_offsets_.begin(), zone_offsets_.end() - 1);
+  for (const auto& [offset, f] : zone_order_) {
+    for (const std::uint32_t v : facets[f].vertices) {
+      const std::uint32_t z = zone_of_wrench_[v];
+      bool duplicate = false;
+      for (std::uint32_t c = zone_fill_[z]; c-- > zone_offsets_[z];) {
+        if (offset - zone_constraint_offset_[c] > kSameHyperplane) break;
+        const double* kept = zone_normals_.data() + 6 * std::size_t{c};
+        bool same = true;
+        for (int i = 0; i < 6 && same; ++i)
+          same = std::abs(kept[i] - facets[f].normal(i)) <= kSameHyperplane;
+        if (same) {
+          duplicate = true;
+          break;
+        }
+      }
+      if (duplicate) continue;
+      const std::uint32_t c = zone_fill_[z]++;
+      for (int i = 0; i < 6; ++i) zone_normals_[6 * std::size_t{c} + i] = facets[f].normal(i);
+      zone_constraint_offset_[c] = offset;
+    }
+  }
+  zone_end_.assign(zone_fill_.begin(), zone_fill_.end());
+  zone_slot_.clear();
+  zone_vertex_.clear();
+  finger_zone_offsets_.assign(finger_count_ + 1, 0);
   std::size_t finger = 0;
-  for (const std::uint32_t v : hull.vertices()) {
-    const std::size_t k = v / m;
-    while (finger < k)
-      finger_zone_offsets_[++finger] = static_cast<std::uint32_t>(zone_slot_.size());
-    for (const std::uint32_t f : hull.facets_of_vertex(v))
-      zone_normals_.push_back(facets[f].normal);
-    zone_offsets_.push_back(static_cast<std::uint32_t>(zone_normals_.size()));
-    zone_slot_.push_back(v % m);
+  for (std::uint32_t z = 0; z < vertices.size(); ++z) {  // sorted by wrench index: by finger
+    const std::size_t k = vertices[z] / m;
+    while (finger < k) finger_zone_offsets_[++finger] = z;
+    zone_slot_.push_back(vertices[z] % m);
+    zone_vertex_.push_back(analyzer_.wrenches()[vertices[z]]);
   }
   while (finger < finger_count_)
-    finger_zone_offsets_[++finger] = static_cast<std::uint32_t>(zone_slot_.size());
+    finger_zone_offsets_[++finger] = static_cast<std::uint32_t>(vertices.size());
 }
 
 inline bool IcrComputer::passes(const Pointshell& shell, std::size_t finger,
                                 std::uint32_t point) const noexcept {
   const ContactWrenches w = analyzer_.cone().primitive_wrenches(shell, point);
-  const Eigen::Index m = w.cols();
+  const auto m = static_cast<std::uint32_t>(w.cols());
+  const double* normals = zone_normals_.data();
+  const double* offsets = zone_constraint_offset_.data();
   for (std::uint32_t z = finger_zone_offsets_[finger]; z < finger_zone_offsets_[finger + 1]; ++z) {
+    // Start with the cone edge of the zone's own vertex: a nearby point's same edge is the
+    // likeliest to lie in the zone (tried: nearest-wrench-first costs more than it saves).
     bool found = false;
-    for (Eigen::Index t = 0; t < m && !found; ++t) {
-      const Eigen::Index j = (static_cast<Eigen::Index>(zone_slot_[z]) + t) % m;
+    for (std::uint32_t t = 0; t < m && !found; ++t) {
+      const std::uint32_t j = (zone_slot_[z] + t) % m;
+      const double* x = w.data() + 6 * j;
+      // Exact shortcut: the zone's vertex v satisfies n_f . v = b_f, so n_f . x >= b_f - |x - v|
+      // for a unit n_f; every constraint with b_f >= r + |x - v| holds without evaluation.
+      // Constraints are sorted by b_f, so the loop can stop at the first such one (the bound is
+      // rounded up by a relative 1e-12, so the shortcut never accepts what the test rejects).
+      const double reach = (radius_ + distance_to_vertex(z, x)) * (1.0 + 1e-12) + 1e-15;
       bool inside = true;
-      for (std::uint32_t f = zone_offsets_[z]; f < zone_offsets_[z + 1]; ++f)
-        if (!(zone_normals_[f].dot(w.col(j)) >= radius_)) {
+      for (std::uint32_t f = zone_offsets_[z]; f < zone_end_[z]; ++f) {
+        if (offsets[f] >= reach) break;
+        const double* n = normals + 6 * f;
+        const double d =
+            n[0] * x[0] + n[1] * x[1] + n[2] * x[2] + n[3] * x[3] + n[4] * x[4] + n[5] * x[5];
+        if (!(d >= radius_)) {
           inside = false;
           break;
         }
+      }
       found = inside;
     }
     if (!found) return false;
