@@ -214,6 +214,7 @@ TEST(SpaceJustinArm, LimitsNamesAndCounts) {
   EXPECT_EQ(arm.link_name(0), "shoulder_mount");
   EXPECT_EQ(arm.link_name(3), "link_3");
   EXPECT_EQ(arm.link_name(8), "hand");
+  EXPECT_THROW((void)arm.link_name(9), igmp::InvalidArgumentError);
   Arm::Configuration q = arm.home();
   EXPECT_TRUE(arm.within_limits(q));
   q(5) = 81 * deg;

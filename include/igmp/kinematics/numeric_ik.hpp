@@ -1,8 +1,11 @@
 /// @file numeric_ik.hpp
-/// Numeric inverse kinematics for any `igmp::Kinematics` model: Levenberg-Marquardt (damped least
-/// squares with an error-dependent damping, Sugihara 2011) with the step projected onto the joint
-/// limits, random restarts from the caller's rng and an iteration and time budget. It plays the
-/// role of the optimisation-based solver behind the thesis' IvKinSpaceJustin (section 5.5).
+/// Numeric inverse kinematics for any `igmp::Kinematics` model: Levenberg-Marquardt on the 6-D
+/// pose error (damping = |e|^2 / 2 as in Sugihara 2011, plus an adaptive term that shrinks after
+/// accepted steps and grows after rejected ones), joint limits by an active-set projection (joints
+/// on a limit that the step pushes outward are frozen and the step recomputed, then the step is
+/// clamped into the limit box), a stall test that abandons an attempt whose error stops halving,
+/// random restarts from the caller's rng, and an iteration and time budget. It plays the role of
+/// the optimisation-based DLR solver behind the thesis' IvKinSpaceJustin (section 5.5).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -27,7 +30,8 @@ struct IkSettings {
   double orientation_tolerance = 1e-3;  ///< Max tool rotation error (rad).
   int max_iterations = 100;             ///< Iterations per attempt.
   int max_restarts = 8;                 ///< Attempts after the seeded one, from random configs.
-  /// Constant part of the LM damping (m^2-scale); the error-dependent part is E = |e|^2 / 2.
+  /// Initial value of the adaptive LM damping term (m^2 scale); the error-dependent part
+  /// E = |e|^2 / 2 is added to it.
   double damping = 1e-3;
   double max_step = 0.5;     ///< Max joint step norm per iteration (rad / m).
   double time_budget = 0.0;  ///< Wall-clock budget per solve (s); <= 0 means none.
@@ -110,6 +114,8 @@ class NumericIk {
   static constexpr double kGrow = 10.0;
   static constexpr double kMinDamping = 1e-12;
   static constexpr double kMaxDamping = 1e6;
+  static constexpr int kStallWindow = 10;
+  static constexpr double kStallRatio = 0.5;
   using Jacobian = Eigen::Matrix<double, 6, kRows>;
   using Square = Eigen::Matrix<double, kRows, kRows>;
 
@@ -146,9 +152,18 @@ class NumericIk {
     // Adaptive part of the damping (Levenberg-Marquardt): shrinks after a step that lowered the
     // error, grows after one that did not (the step is then rejected).
     double adaptive = settings_.damping;
+    double window_error = error;
     for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
       if (converged(e)) return true;
       if ((iteration & 7) == 7 && out_of_time()) return false;
+      // Stall test: an attempt that did not cut its squared error by the factor kStallRatio over
+      // the last kStallWindow iterations is creeping toward a minimum that is not the target
+      // (typically an unreachable pose); a fresh restart is a better use of the budget. Near a
+      // solution LM converges quadratically, so real progress always passes this test.
+      if (iteration % kStallWindow == 0) {
+        if (iteration > 0 && error > kStallRatio * window_error) return false;
+        window_error = error;
+      }
       // Sugihara's damping E + w: large far from the target (robust), small near it (quadratic
       // convergence), never zero (singular configurations stay solvable).
       const double damping = 0.5 * error + adaptive;

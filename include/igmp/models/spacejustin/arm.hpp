@@ -162,6 +162,8 @@ class Arm {
   [[nodiscard]] std::size_t link_count() const noexcept { return kLinkCount; }
   /// Name of arm link i ("shoulder_mount", "link_1".."link_7", "hand").
   [[nodiscard]] const std::string& link_name(std::size_t i) const {
+    if (i >= kLinkCount)
+      throw InvalidArgumentError("i", "link index must be < 9, got " + std::to_string(i));
     return tree_.link_name(chain_.tree_link(i));
   }
 

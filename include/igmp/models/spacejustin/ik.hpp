@@ -20,7 +20,7 @@ struct ArmIkSettings {
   double orientation_tolerance = 1e-3;  ///< rad
   int max_iterations = 100;             ///< LM iterations per attempt
   int max_restarts = 8;                 ///< random restarts after the seeded attempt
-  double damping = 1e-3;                ///< constant LM damping (plus |e|^2 / 2)
+  double damping = 1e-3;                ///< initial adaptive LM damping (plus |e|^2 / 2)
   double max_step = 0.5;                ///< max joint step norm per iteration (rad)
   double time_budget = 0.0;             ///< s per solve, <= 0: none
 };
