@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots the time distributions of thesis_tables' CSV: one panel per scene cell, one box (with the
 individual runs as dots) per planner, log time axis; failed runs are drawn as crosses at the time
 limit row and counted in the label. Needs Debian's python3-matplotlib.

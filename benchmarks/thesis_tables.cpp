@@ -34,6 +34,8 @@
 #include <thread>
 #include <vector>
 
+#include <ompl/config.h>
+
 #include "baselines/finger_set_checker.hpp"
 #include "baselines/grasp_rrt.hpp"
 #include "baselines/ompl_bridge.hpp"
@@ -611,9 +613,14 @@ std::string markdown(const Options& o, const std::vector<Record>& records,
     for (const char* g : {"simple", "detailed"}) {
       const Summary s = summarize(select(records, "geometry", "cap-rrt", "cupboard-free-can", g));
       if (s.runs == 0) continue;
-      md << "| " << g << " | " << format_time(s.mean) << " +- " << format_time(s.stddev) << " | "
-         << format_time(s.median) << " | " << std::setprecision(0) << 100.0 * s.solved / s.runs
-         << " % | " << (std::string(g) == "simple" ? "5.37 +- 2.89 s" : "6.73 +- 3.13 s") << " |\n";
+      md << "| " << g << " | ";
+      if (s.solved > 0)
+        md << format_time(s.mean) << " +- " << format_time(s.stddev) << " | "
+           << format_time(s.median);
+      else
+        md << "- | -";
+      md << " | " << std::setprecision(0) << 100.0 * s.solved / s.runs << " % | "
+         << (std::string(g) == "simple" ? "5.37 +- 2.89 s" : "6.73 +- 3.13 s") << " |\n";
     }
     md << "\n";
   }
