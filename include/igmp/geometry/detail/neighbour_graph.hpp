@@ -28,9 +28,21 @@ class PointGrid {
   /// Calls f(j) for every point j within `radius` of p (radius <= cell * reach).
   template <class F>
   void for_each_within(const Vector3& p, double radius, F&& f) const {
-    const int reach = static_cast<int>(std::ceil(radius / cell_));
-    const Eigen::Vector3i c = cell_of(p);
     const double r2 = radius * radius;
+    // When the cube of cells to visit has more cells than the grid holds points' cells (a radius
+    // far above the cell size: knn on a degenerate, e.g. collinear, point set), visiting every
+    // occupied cell is the same answer at O(n) instead of O(reach^3) (which may not terminate in
+    // practice); this also keeps `reach` small enough for int arithmetic.
+    const double reach_d = std::ceil(radius / cell_);
+    const double visited = (2.0 * reach_d + 1.0) * (2.0 * reach_d + 1.0) * (2.0 * reach_d + 1.0);
+    if (!(visited <= static_cast<double>(cells_.size()))) {
+      for (const auto& cell : cells_)
+        for (std::uint32_t j : cell.second)
+          if ((points_[j] - p).squaredNorm() <= r2) f(j);
+      return;
+    }
+    const int reach = static_cast<int>(reach_d);
+    const Eigen::Vector3i c = cell_of(p);
     for (int dx = -reach; dx <= reach; ++dx)
       for (int dy = -reach; dy <= reach; ++dy)
         for (int dz = -reach; dz <= reach; ++dz) {
@@ -43,9 +55,12 @@ class PointGrid {
 
  private:
   [[nodiscard]] Eigen::Vector3i cell_of(const Vector3& p) const {
-    return {static_cast<int>(std::floor(p.x() / cell_)),
-            static_cast<int>(std::floor(p.y() / cell_)),
-            static_cast<int>(std::floor(p.z() / cell_))};
+    // Clamped before the cast (a double out of int range is UB): points beyond 2^30 cells share
+    // the border cells, which costs time, never correctness (distances are checked exactly).
+    const auto axis = [&](double v) {
+      return static_cast<int>(std::clamp(std::floor(v / cell_), -1073741824.0, 1073741824.0));
+    };
+    return {axis(p.x()), axis(p.y()), axis(p.z())};
   }
   [[nodiscard]] static std::uint64_t key(const Eigen::Vector3i& c) {
     // 21 bits per axis: ample for objects up to ~10^6 cells across.
