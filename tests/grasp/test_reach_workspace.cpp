@@ -110,6 +110,26 @@ TEST(ReachWorkspace, LookupOutsideOrNanIsEmpty) {
   EXPECT_NE(ws.find(Eigen::Vector3d(0.0, 0.0, 0.1 - 1e-4)), nullptr);
 }
 
+TEST(ReachWorkspace, DistanceLowerBoundIsConservative) {
+  // Oracle: the exact distance from a point to the nearest occupied voxel box, by a linear scan.
+  const auto& ws = analytic_workspaces()[0];
+  igmp::Rng rng(13);
+  const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * ws.resolution());
+  int positive = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector3d p(igmp::uniform(rng, -0.15, 0.15), igmp::uniform(rng, -0.15, 0.15),
+                            igmp::uniform(rng, -0.1, 0.2));
+    double exact = std::numeric_limits<double>::infinity();
+    for (std::uint32_t v = 0; v < ws.voxel_count(); ++v)
+      exact = std::min(exact, ((p - ws.voxel_center(v)).cwiseAbs() - half).cwiseMax(0.0).norm());
+    const double bound = ws.distance_lower_bound(p);
+    ASSERT_LE(bound, exact + 1e-12) << p.transpose();
+    ASSERT_GE(bound, 0.0);
+    positive += bound > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(positive, 100) << "the bound should reject most far points";
+}
+
 TEST(ReachWorkspace, BuildIsDeterministic) {
   const AnalyticHand hand;
   const FingerWorkspace<AnalyticHand> a(hand, 2), b(hand, 2);

@@ -154,6 +154,25 @@ class FingerWorkspace {
     return cells_[static_cast<std::size_t>(ix + dims_[0] * (iy + dims_[1] * iz))];
   }
 
+  /// A lower bound on the distance from `base_p` (finger base frame) to every occupied voxel
+  /// (0 when `base_p` may be inside one). O(1): a coarse grid (cells of kCoarse voxels) stores,
+  /// per cell, the distance from its centre to the nearest occupied coarse cell's box; outside
+  /// the map's box the bound is the distance to the box.
+  [[nodiscard]] double distance_lower_bound(const Eigen::Vector3d& base_p) const noexcept {
+    const Eigen::Vector3d local = (base_p - origin_) * inverse_coarse_;
+    if (!(local.x() >= 0.0 && local.y() >= 0.0 && local.z() >= 0.0 &&
+          local.x() < coarse_extent_.x() && local.y() < coarse_extent_.y() &&
+          local.z() < coarse_extent_.z())) {
+      const double outside = bounding_box().exteriorDistance(base_p);
+      return std::isfinite(outside) ? outside : 0.0;
+    }
+    const auto ix = static_cast<std::int64_t>(local.x());
+    const auto iy = static_cast<std::int64_t>(local.y());
+    const auto iz = static_cast<std::int64_t>(local.z());
+    return coarse_distance_[static_cast<std::size_t>(ix + coarse_dims_[0] *
+                                                              (iy + coarse_dims_[1] * iz))];
+  }
+
   /// The voxel that contains `base_p`, or nullptr (see find_index).
   [[nodiscard]] const Voxel* find(const Eigen::Vector3d& base_p) const noexcept {
     const std::uint32_t index = find_index(base_p);
@@ -309,6 +328,55 @@ class FingerWorkspace {
       voxels_.push_back(candidate->voxel);
       keys_.push_back(candidate->key);
     }
+    build_coarse_distance();
+  }
+
+  /// Coarse cells of kCoarse^3 voxels; per cell the distance from any point in it to the nearest
+  /// occupied coarse cell's box, a lower bound for the distance to the occupied voxels.
+  void build_coarse_distance() {
+    const double edge = kCoarse * resolution_;
+    inverse_coarse_ = 1.0 / edge;
+    for (int a = 0; a < 3; ++a) coarse_dims_[a] = (dims_[a] + kCoarse - 1) / kCoarse;
+    coarse_extent_ =
+        Eigen::Vector3d(static_cast<double>(coarse_dims_[0]), static_cast<double>(coarse_dims_[1]),
+                        static_cast<double>(coarse_dims_[2]));
+    const auto count =
+        static_cast<std::size_t>(coarse_dims_[0] * coarse_dims_[1] * coarse_dims_[2]);
+    std::vector<std::uint8_t> occupied(count, 0);
+    for (const Key& key : keys_) {
+      const std::int64_t cx = (key[0] - static_cast<std::int64_t>(key_lo_.x())) / kCoarse;
+      const std::int64_t cy = (key[1] - static_cast<std::int64_t>(key_lo_.y())) / kCoarse;
+      const std::int64_t cz = (key[2] - static_cast<std::int64_t>(key_lo_.z())) / kCoarse;
+      occupied[static_cast<std::size_t>(cx + coarse_dims_[0] * (cy + coarse_dims_[1] * cz))] = 1;
+    }
+    std::vector<Eigen::Vector3d> lower_corners;
+    for (std::int64_t z = 0; z < coarse_dims_[2]; ++z)
+      for (std::int64_t y = 0; y < coarse_dims_[1]; ++y)
+        for (std::int64_t x = 0; x < coarse_dims_[0]; ++x)
+          if (occupied[static_cast<std::size_t>(x + coarse_dims_[0] * (y + coarse_dims_[1] * z))])
+            lower_corners.push_back(origin_ + edge * Eigen::Vector3d(static_cast<double>(x),
+                                                                     static_cast<double>(y),
+                                                                     static_cast<double>(z)));
+    const double half_diagonal = 0.5 * std::sqrt(3.0) * edge;
+    const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * edge);
+    coarse_distance_.assign(count, 0.0);
+    for (std::int64_t z = 0; z < coarse_dims_[2]; ++z)
+      for (std::int64_t y = 0; y < coarse_dims_[1]; ++y)
+        for (std::int64_t x = 0; x < coarse_dims_[0]; ++x) {
+          const auto c = static_cast<std::size_t>(x + coarse_dims_[0] * (y + coarse_dims_[1] * z));
+          if (occupied[c]) continue;
+          const Eigen::Vector3d center =
+              origin_ + edge * (Eigen::Vector3d(static_cast<double>(x), static_cast<double>(y),
+                                                static_cast<double>(z)) +
+                                Eigen::Vector3d::Constant(0.5));
+          double nearest = std::numeric_limits<double>::infinity();
+          for (const Eigen::Vector3d& corner : lower_corners) {
+            const Eigen::Vector3d d = ((center - corner - half).cwiseAbs() - half).cwiseMax(0.0);
+            nearest = std::min(nearest, d.squaredNorm());
+          }
+          // Slightly conservative (1e-9 m) against rounding.
+          coarse_distance_[c] = std::max(0.0, std::sqrt(nearest) - half_diagonal - 1e-9);
+        }
   }
 
   [[nodiscard]] Key key_of(const Eigen::Vector3d& p) const noexcept {
@@ -370,6 +438,11 @@ class FingerWorkspace {
   Eigen::Vector3d key_lo_ = Eigen::Vector3d::Ones();  // smallest occupied key per axis
   Eigen::Vector3d key_hi_ = Eigen::Vector3d::Zero();  // largest occupied key per axis
   std::array<std::int64_t, 3> dims_{0, 0, 0};
+  static constexpr std::int64_t kCoarse = 4;
+  double inverse_coarse_ = 1.0;
+  Eigen::Vector3d coarse_extent_ = Eigen::Vector3d::Zero();
+  std::array<std::int64_t, 3> coarse_dims_{0, 0, 0};
+  std::vector<double> coarse_distance_;
   std::vector<std::uint32_t> cells_;
   std::vector<Voxel> voxels_;
   std::vector<Key> keys_;

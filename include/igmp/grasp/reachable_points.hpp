@@ -55,11 +55,13 @@ struct ReachabilitySettings {
 
 /// Finds the reachable points of a pointshell for hand poses (thesis section 3.2).
 ///
-/// The query keeps its own copy of the pointshell's points and normals (object frame) plus their
-/// bounding sphere. Per finger it composes base_T_object once, rejects the whole finger when the
-/// object's bounding sphere misses the workspace box, and otherwise maps every point into the
-/// finger base frame, where the workspace box test and the O(1) voxel lookup come first and the
-/// normal is rotated only for points inside an occupied voxel.
+/// The query keeps its own copy of the pointshell's points and normals (object frame), bucketed
+/// into ~1 cm cells with bounding spheres. Per finger it composes base_T_object once, rejects the
+/// whole finger when the object's bounding sphere misses the workspace box, then rejects every
+/// cell whose sphere is farther from the occupied voxels than its radius (an O(1) conservative
+/// bound from a coarse distance grid of the workspace), and maps only the remaining points into
+/// the finger base frame for the O(1) voxel lookup; the normal is rotated only for points inside
+/// an occupied voxel.
 ///
 /// Thread-safe for concurrent `const` calls with distinct output objects.
 template <Hand H>
@@ -100,6 +102,7 @@ class ReachablePointQuery {
     }
     center_ = box.center();
     for (const Eigen::Vector3d& p : points_) radius_ = std::max(radius_, (p - center_).norm());
+    build_cells(box);
   }
 
   /// The workspaces queried.
@@ -130,6 +133,9 @@ class ReachablePointQuery {
         out.fingers[i].push_back(ReachablePoint{point, voxel});
         return true;
       });
+      // The scan runs cell by cell; restore the documented increasing point order.
+      std::sort(out.fingers[i].begin(), out.fingers[i].end(),
+                [](const ReachablePoint& a, const ReachablePoint& b) { return a.point < b.point; });
     }
   }
 
@@ -172,18 +178,72 @@ class ReachablePointQuery {
     const Eigen::Vector3d center = rotation * center_ + translation;
     if (box.squaredExteriorDistance(center) > radius_ * radius_) return;
     const double cos_max = cos_max_angle_;
-    const auto n = static_cast<std::uint32_t>(points_.size());
-    for (std::uint32_t j = 0; j < n; ++j) {
-      const Eigen::Vector3d p = rotation * points_[j] + translation;
-      const std::uint32_t v = workspace.find_index(p);
-      if (v == FingerWorkspace<H>::kEmpty) continue;
-      const Eigen::Vector3d inward = -(rotation * normals_[j]);
-      if (inward.dot(workspace.voxel(v).force_direction) < cos_max) continue;
-      if (!visit(j, v)) return;
+    // Cell-level reject: a cell of points whose bounding sphere stays farther from every
+    // occupied voxel than its radius holds no reachable point (FingerWorkspace::
+    // distance_lower_bound is a conservative O(1) bound).
+    for (std::size_t c = 0; c + 1 < cell_offsets_.size(); ++c) {
+      const Eigen::Vector3d cell_center = rotation * cell_centers_[c] + translation;
+      if (workspace.distance_lower_bound(cell_center) > cell_radii_[c]) continue;
+      for (std::uint32_t k = cell_offsets_[c]; k < cell_offsets_[c + 1]; ++k) {
+        const Eigen::Vector3d p = rotation * cell_points_[k] + translation;
+        const std::uint32_t v = workspace.find_index(p);
+        if (v == FingerWorkspace<H>::kEmpty) continue;
+        const Eigen::Vector3d inward = -(rotation * cell_normals_[k]);
+        if (inward.dot(workspace.voxel(v).force_direction) < cos_max) continue;
+        if (!visit(cell_indices_[k], v)) return;
+      }
+    }
+  }
+
+  /// Buckets the points into cubic cells (about 1 cm, at most 32 per axis), stored cell by cell
+  /// with their bounding spheres, for the cell-level reject of scan().
+  void build_cells(const Eigen::AlignedBox3d& box) {
+    const double edge = std::max({0.01, box.diagonal().maxCoeff() / 32.0, 1e-9});
+    std::array<std::int64_t, 3> dims{};
+    for (int a = 0; a < 3; ++a)
+      dims[a] = static_cast<std::int64_t>(std::floor(box.diagonal()(a) / edge)) + 1;
+    const auto count = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
+    std::vector<std::size_t> cell_of(points_.size());
+    std::vector<std::uint32_t> sizes(count + 1, 0);
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      std::array<std::int64_t, 3> c{};
+      for (int a = 0; a < 3; ++a)
+        c[a] = std::clamp<std::int64_t>(
+            static_cast<std::int64_t>(std::floor((points_[i](a) - box.min()(a)) / edge)), 0,
+            dims[a] - 1);
+      cell_of[i] = static_cast<std::size_t>(c[0] + dims[0] * (c[1] + dims[1] * c[2]));
+      ++sizes[cell_of[i] + 1];
+    }
+    for (std::size_t c = 0; c < count; ++c) sizes[c + 1] += sizes[c];
+    std::vector<std::uint32_t> order(points_.size());
+    std::vector<std::uint32_t> fill(sizes.begin(), sizes.end() - 1);
+    for (std::size_t i = 0; i < points_.size(); ++i)
+      order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);  // ascending within a cell
+    cell_offsets_.assign(1, 0);
+    for (std::size_t c = 0; c < count; ++c) {
+      if (sizes[c + 1] == sizes[c]) continue;
+      Eigen::AlignedBox3d cell_box;
+      for (std::uint32_t k = sizes[c]; k < sizes[c + 1]; ++k) cell_box.extend(points_[order[k]]);
+      const Eigen::Vector3d center = cell_box.center();
+      double radius = 0.0;
+      for (std::uint32_t k = sizes[c]; k < sizes[c + 1]; ++k) {
+        const std::uint32_t i = order[k];
+        radius = std::max(radius, (points_[i] - center).norm());
+        cell_points_.push_back(points_[i]);
+        cell_normals_.push_back(normals_[i]);
+        cell_indices_.push_back(i);
+      }
+      cell_centers_.push_back(center);
+      cell_radii_.push_back(radius + 1e-9);
+      cell_offsets_.push_back(static_cast<std::uint32_t>(cell_points_.size()));
     }
   }
 
   const FingerWorkspaces<H>* workspaces_;
+  // Points bucketed by cell (cell c owns [cell_offsets_[c], cell_offsets_[c + 1])).
+  std::vector<Eigen::Vector3d> cell_points_, cell_normals_, cell_centers_;
+  std::vector<double> cell_radii_;
+  std::vector<std::uint32_t> cell_indices_, cell_offsets_;
   std::vector<Eigen::Vector3d> points_;
   std::vector<Eigen::Vector3d> normals_;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
