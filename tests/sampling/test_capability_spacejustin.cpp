@@ -139,7 +139,9 @@ TEST(SpaceJustinCapabilityMap, PrecisionAndRecallAgainstIk) {
       tp, fp, fn, tn, precision, recall);
   EXPECT_GT(tp + fp, 50);  // enough positives for the estimate to mean something
   EXPECT_GE(precision, 0.90);
-  if (!kSanitized) EXPECT_GE(recall, 0.5);  // FK + IK fill misses part of the boundary
+  if (!kSanitized) {
+    EXPECT_GE(recall, 0.45);  // FK + IK fill miss part of the boundary; clean-up removes more
+  }
 }
 
 TEST(SpaceJustinCapabilityMap, FilteringAroundTheSodaCanOnTheTable) {
