@@ -181,6 +181,10 @@ class Pointshell {
     for (const auto& p : points_) lambda_ = std::max(lambda_, (p - reference_).norm());
     if (!(lambda_ > 0.0))
       throw InvalidArgumentError("points", "all coincide with the reference point (lambda = 0)");
+    // Finite coordinates beyond ~1e154 overflow the distance: lambda = inf would silently scale
+    // every torque to 0 (found by fuzz/fuzz_mesh_pointshell).
+    if (!std::isfinite(lambda_))
+      throw InvalidArgumentError("points", "too far from the reference point (lambda overflows)");
   }
 
   std::vector<Vector3> points_;
