@@ -179,7 +179,8 @@ std::string machine_text() {
 #else
     << " (assertions on)"
 #endif
-    << "; OMPL " << OMPL_VERSION << "; single-threaded runs";
+    << "; OMPL " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION
+    << "; single-threaded runs";
   return m.str();
 }
 
