@@ -88,6 +88,14 @@ struct GraspMotionPlannerSettings {
   ConeRollSettings cone;
   /// Object main axis of inertia in the object frame, for kMainAxis.
   Eigen::Vector3d object_main_axis = Eigen::Vector3d::UnitZ();
+  /// Retreat seeding of every goal tree (our addition; the thesis grows goal trees from the grasp
+  /// configuration alone): the hand is backed off along its approach axis in `retreat_steps`
+  /// straight steps of up to `retreat_distance` in total (IK seeded with the previous step, each
+  /// joint-space motion validated), and the steps join the goal tree as a chain. With the open
+  /// hand a few centimetres from the object, most random RRT steps from the grasp collide (a
+  /// narrow passage, worst in the cupboard); the retreat chain is the way out. 0 disables it.
+  double retreat_distance = 0.15;
+  std::size_t retreat_steps = 5;
   /// Waypoints of the finger-closing motion appended at the goal (>= 1).
   std::size_t closing_steps = 10;
   /// Path shortcutting (random shortcuts + vertex reduction), section 4.2: "smoothed using
@@ -116,6 +124,10 @@ struct GraspMotionPlannerSettings {
     if (object_main_axis.norm() < 1e-12)
       throw InvalidArgumentError("settings.object_main_axis", "is zero");
     if (closing_steps == 0) throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
+    require_finite(retreat_distance, "settings.retreat_distance");
+    if (retreat_distance < 0.0)
+      throw InvalidArgumentError("settings.retreat_distance",
+                                 "must be >= 0, got " + std::to_string(retreat_distance));
     if (progress_interval == 0)
       throw InvalidArgumentError("settings.progress_interval", "must be >= 1");
   }
@@ -303,11 +315,34 @@ class GraspMotionPlanner {
       quality_sum += goal->grasp.icr_quality;
       stats().best_icr_quality = std::max(stats().best_icr_quality, goal->grasp.icr_quality);
       goal_trees.emplace_back(goal->arm);
+      grow_retreat(goal_trees.back(), *goal);
       goals.push_back(std::move(*goal));
       ++stats().goals_found;
       if (stats().seconds_to_first_goal < 0.0)
         stats().seconds_to_first_goal =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    }
+
+    /// Seeds a new goal tree with the retreat chain (see Settings::retreat_distance).
+    void grow_retreat(TreeType& tree, const Goal& goal) {
+      const Settings& s = planner.settings_;
+      if (s.retreat_distance <= 0.0 || s.retreat_steps == 0) return;
+      const Eigen::Isometry3d world_T_hand = planner.world_T_object_ * goal.grasp.object_T_hand;
+      const Eigen::Vector3d back = -(world_T_hand.linear() * planner.hand_.approach_axis());
+      const double step = s.retreat_distance / static_cast<double>(s.retreat_steps);
+      std::size_t parent = 0;  // the goal itself, the tree's root
+      for (std::size_t k = 1; k <= s.retreat_steps; ++k) {
+        Eigen::Isometry3d target = world_T_hand;
+        target.translation() += (step * static_cast<double>(k)) * back;
+        std::optional<Configuration> q;
+        {
+          auto scope = stats().phases.scope(Phase::kIk);
+          ++stats().ik_calls_retreat;
+          q = planner.ik_.solve(target, tree.configuration(parent), rng);
+        }
+        if (!q || !checker.is_valid_motion(tree.configuration(parent), *q)) return;
+        parent = tree.add(*q, parent);
+      }
     }
 
     std::optional<Goal> find_goal() {
@@ -384,7 +419,9 @@ class GraspMotionPlanner {
       for (std::size_t i = 0; i < start_fingers.size(); ++i) {
         const FingerJoints target =
             i < grasp.fingers.size() ? FingerJoints(grasp.fingers[i].joints) : start_fingers[i];
-        out[i] = start_fingers[i] + t * (target - start_fingers[i]);
+        // t = 1 is the grasp itself, exactly (no rounding of start + (target - start)).
+        out[i] =
+            t >= 1.0 ? target : FingerJoints(start_fingers[i] + t * (target - start_fingers[i]));
       }
     }
 

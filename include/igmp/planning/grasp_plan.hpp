@@ -29,6 +29,7 @@ struct GraspPlanStatistics {
   std::uint64_t map_rejections = 0;         ///< hand poses the capability map ruled out (CAP-RRT)
   std::uint64_t ik_calls = 0;
   std::uint64_t ik_failures = 0;
+  std::uint64_t ik_calls_retreat = 0;      ///< IK calls of the goal trees' retreat chains
   std::uint64_t collision_rejections = 0;  ///< IK solutions with the open hand in collision
   std::uint64_t grasp_rejections = 0;      ///< collision-free poses without a valid grasp (Alg. 3)
   std::uint64_t closing_rejections = 0;    ///< valid grasps whose finger closing motion collides

@@ -229,8 +229,10 @@ class PlanningProblem {
                            scene_.world_T_object, region, settings_.capability_sampler);
     } else {
       const Eigen::Vector3d half = object_half_extents();
+      // Standoffs measured like CAP-RRT's hollow box: SpaceJustin's hand frame is at the wrist.
       auto region = SuperellipsoidRegion::around_object(
-          half, scene_.object == ObjectKind::kSodaCan ? kSodaCanShape : kShampooBottleShape);
+          half, scene_.object == ObjectKind::kSodaCan ? kSodaCanShape : kShampooBottleShape,
+          hand_standoff(context.robot().hand));
       region.set_omega_facing(object_p_shoulder);
       pca_sampler_.emplace(region, settings_.pca);
     }
