@@ -4,11 +4,19 @@
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 igmp_install_packages
 cd "$IGMP_ROOT"
+# The SpaceJustin capability map is built once (by the first test that needs it) and shared.
+export IGMP_CACHE_DIR="$IGMP_ROOT/build/cache"
+mkdir -p "$IGMP_CACHE_DIR"
 
 echo "== build + test (RelWithDebInfo)"
 cmake -S . -B build/test -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build/test -j"$JOBS"
 ctest --test-dir build/test --output-on-failure -j"$JOBS"
+
+echo "== scenario benchmark smoke run (so it cannot rot)"
+build/test/benchmarks/baselines/thesis_tables --runs 2 --time-limit 5 \
+  --cells tabletop-free-can,cupboard-obstacles-bottle --tables main \
+  --csv build/test/smoke.csv >/dev/null
 
 echo "== build + test (ASan + UBSan)"
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIGMP_SANITIZE=address,undefined \

@@ -23,25 +23,16 @@ namespace sj = igmp::spacejustin;
 std::filesystem::path cache_path() {
   const char* dir = std::getenv("IGMP_CACHE_DIR");
   if (dir != nullptr && *dir != '\0') return sj::default_capability_map_path();
-  return std::filesystem::path(IGMP_TEST_TMP_DIR) / sj::kRightArmCapabilityMapFile;
+  // The cache every test binary and build tree of this checkout shares (tests/CMakeLists.txt).
+  std::filesystem::create_directories(IGMP_TEST_CACHE_DIR);
+  return std::filesystem::path(IGMP_TEST_CACHE_DIR) / sj::kRightArmCapabilityMapFile;
 }
 
-// Under AddressSanitizer (about 3x slower) the map keeps the default resolution but draws fewer
-// samples, so the first run stays within a few minutes; recall is then not asserted.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#else
+// The default map, so that the sanitizer build (scripts/test.sh runs it second) loads the map the
+// normal build cached instead of building its own.
 constexpr bool kSanitized = false;
-#endif
 
-igmp::CapabilityMapSettings map_settings() {
-  igmp::CapabilityMapSettings s = sj::right_arm_capability_map_settings();
-  if (kSanitized) {
-    s.fk_samples = 8'000'000;
-    s.ik_attempts_per_voxel = 16;
-  }
-  return s;
-}
+igmp::CapabilityMapSettings map_settings() { return sj::right_arm_capability_map_settings(); }
 
 const sj::Robot& robot() {
   static const sj::Robot r = sj::make_robot();
