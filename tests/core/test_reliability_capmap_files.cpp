@@ -1,0 +1,186 @@
+// Damaged capability-map files (issue 7, item 2), on a coarse map of SpaceJustin's right arm built
+// here (quick): every 1/16 truncation, seeded single-bit flips (the expected Reason follows from
+// the flipped byte's field), wrong magic, wrong version, the left arm's fingerprint, other
+// settings, and payload damage under recomputed checksums are each rejected with their own
+// FileFormatError::Reason; the good map still loads, from memory and from disk.
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <filesystem>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "igmp/models/spacejustin/capability_map_cache.hpp"
+#include "igmp/models/spacejustin/ik.hpp"
+#include "igmp/models/spacejustin/robot.hpp"
+#include "igmp/sampling/capability_map.hpp"
+#include "igmp/sampling/capability_map_io.hpp"
+#include "igmp/sampling/detail/capmap_hash.hpp"
+
+namespace {
+
+namespace sj = igmp::spacejustin;
+using Reason = igmp::FileFormatError::Reason;
+using Bytes = std::vector<std::byte>;
+
+igmp::CapabilityMapSettings coarse_settings() {
+  igmp::CapabilityMapSettings s = sj::right_arm_capability_map_settings();
+  s.voxel_size = 0.2;
+  s.direction_count = 20;
+  s.roll_bin_count = 4;
+  s.bounds_samples = 5000;
+  s.fk_samples = 30000;
+  s.ik_attempts_per_voxel = 0;
+  s.min_reached_neighbours = 0;
+  s.thread_count = 1;
+  return s;
+}
+
+const sj::Robot& robot() {
+  static const sj::Robot instance = sj::make_robot();
+  return instance;
+}
+
+const igmp::CapabilityMap& coarse_map() {
+  static const igmp::CapabilityMap map = [] {
+    const sj::ArmIk ik(robot().right_arm);
+    return igmp::build_capability_map(robot().right_arm, ik, coarse_settings());
+  }();
+  return map;
+}
+
+igmp::CapabilityMapFileExpectation right_arm_expectation() {
+  igmp::CapabilityMapFileExpectation e;
+  e.fingerprint = igmp::kinematics_fingerprint(robot().right_arm);
+  e.settings = coarse_settings();
+  return e;
+}
+
+/// The Reason `deserialize` throws, or nothing when it loads.
+std::optional<Reason> reason_of(const Bytes& bytes,
+                                const igmp::CapabilityMapFileExpectation& expect = {}) {
+  try {
+    (void)igmp::deserialize_capability_map(bytes, expect);
+  } catch (const igmp::FileFormatError& e) {
+    return e.reason();
+  }
+  return std::nullopt;
+}
+
+void put_u32(Bytes& b, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b[at + i] = static_cast<std::byte>((v >> (8 * i)) & 0xffu);
+}
+void put_u64(Bytes& b, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<std::byte>((v >> (8 * i)) & 0xffu);
+}
+/// Recomputes both checksums after a deliberate edit.
+void reseal(Bytes& b) {
+  put_u64(b, 232, igmp::detail::fnv1a64(std::span<const std::byte>(b.data(), 232)));
+  put_u64(b, b.size() - 8,
+          igmp::detail::fnv1a64(std::span<const std::byte>(b.data(), b.size() - 8)));
+}
+
+TEST(DamagedCapabilityMap, GoodMapLoadsFromMemoryAndDisk) {
+  ASSERT_GT(coarse_map().occupied_voxels().size(), 10u);
+  const Bytes image = igmp::serialize_capability_map(coarse_map());
+  EXPECT_TRUE(igmp::deserialize_capability_map(image, right_arm_expectation()) == coarse_map());
+  const std::filesystem::path path =
+      std::filesystem::path(IGMP_TEST_TMP_DIR) / "reliability_coarse.capmap";
+  igmp::save_capability_map(coarse_map(), path);
+  EXPECT_TRUE(igmp::load_capability_map(path, right_arm_expectation()) == coarse_map());
+  std::filesystem::remove(path);
+}
+
+TEST(DamagedCapabilityMap, TruncatedAtEverySixteenthIsTruncated) {
+  const Bytes image = igmp::serialize_capability_map(coarse_map());
+  for (std::size_t k = 0; k < 16; ++k) {
+    const std::size_t length = image.size() * k / 16;
+    SCOPED_TRACE(length);
+    const Bytes cut(image.begin(), image.begin() + static_cast<std::ptrdiff_t>(length));
+    EXPECT_EQ(reason_of(cut), Reason::kTruncated);
+  }
+  // One byte short: still truncation, not a checksum error.
+  const Bytes short_by_one(image.begin(), image.end() - 1);
+  EXPECT_EQ(reason_of(short_by_one), Reason::kTruncated);
+}
+
+TEST(DamagedCapabilityMap, RandomBitFlipsGetTheReasonOfTheirField) {
+  const Bytes image = igmp::serialize_capability_map(coarse_map());
+  std::mt19937_64 rng(2024);
+  std::uniform_int_distribution<std::size_t> byte(0, image.size() - 1);
+  std::uniform_int_distribution<int> bit(0, 7);
+  int in_header = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Bytes damaged = image;
+    // Every fourth flip inside the 240-byte header, the rest anywhere.
+    const std::size_t at = trial % 4 == 0 ? byte(rng) % 240 : byte(rng);
+    damaged[at] ^= static_cast<std::byte>(1u << bit(rng));
+    in_header += at < 240;
+    const Reason expected = at < 8    ? Reason::kBadMagic
+                            : at < 12 ? Reason::kBadVersion
+                                      : Reason::kChecksumMismatch;
+    EXPECT_EQ(reason_of(damaged), expected) << "bit flip at byte " << at;
+  }
+  EXPECT_GE(in_header, 100);
+}
+
+TEST(DamagedCapabilityMap, WrongMagic) {
+  Bytes image = igmp::serialize_capability_map(coarse_map());
+  image[3] = static_cast<std::byte>('X');
+  EXPECT_EQ(reason_of(image), Reason::kBadMagic);
+  const Bytes text{std::byte{'h'}, std::byte{'e'},  std::byte{'l'}, std::byte{'l'}, std::byte{'o'},
+                   std::byte{'!'}, std::byte{'\n'}, std::byte{0},   std::byte{0},   std::byte{0}};
+  EXPECT_EQ(reason_of(text), Reason::kBadMagic);
+}
+
+TEST(DamagedCapabilityMap, WrongVersionEvenWithValidChecksums) {
+  Bytes image = igmp::serialize_capability_map(coarse_map());
+  put_u32(image, 8, igmp::kCapabilityMapFileVersion + 1);
+  reseal(image);
+  EXPECT_EQ(reason_of(image), Reason::kBadVersion);
+}
+
+TEST(DamagedCapabilityMap, LeftArmFingerprintIsAnotherRobot) {
+  const Bytes image = igmp::serialize_capability_map(coarse_map());
+  igmp::CapabilityMapFileExpectation left;
+  left.fingerprint = igmp::kinematics_fingerprint(robot().left_arm);
+  ASSERT_NE(*left.fingerprint, *right_arm_expectation().fingerprint);
+  EXPECT_EQ(reason_of(image, left), Reason::kRobotMismatch);
+  // The same file is fine for the robot it was made for.
+  EXPECT_EQ(reason_of(image, right_arm_expectation()), std::nullopt);
+}
+
+TEST(DamagedCapabilityMap, OtherSettingsAreAParameterMismatch) {
+  const Bytes image = igmp::serialize_capability_map(coarse_map());
+  igmp::CapabilityMapFileExpectation e = right_arm_expectation();
+  e.settings->voxel_size = 0.1;
+  EXPECT_EQ(reason_of(image, e), Reason::kParameterMismatch);
+}
+
+TEST(DamagedCapabilityMap, InconsistentPayloadUnderValidChecksumsIsBadPayload) {
+  const Bytes image = igmp::serialize_capability_map(coarse_map());
+  // The first occupied voxel index set beyond the grid.
+  Bytes out_of_range = image;
+  put_u32(out_of_range, 240, 0xfffffff0u);
+  reseal(out_of_range);
+  EXPECT_EQ(reason_of(out_of_range), Reason::kBadPayload);
+  // A declared occupied count that does not match the file size.
+  Bytes wrong_count = image;
+  put_u64(wrong_count, 224, coarse_map().occupied_voxels().size() + 1);
+  reseal(wrong_count);
+  EXPECT_EQ(reason_of(wrong_count), Reason::kBadPayload);
+  // Zero directions: an unusable setting stored in the file.
+  Bytes zero_directions = image;
+  put_u32(zero_directions, 40, 0);
+  reseal(zero_directions);
+  EXPECT_EQ(reason_of(zero_directions), Reason::kBadPayload);
+}
+
+TEST(DamagedCapabilityMap, MissingFileIsAnIoError) {
+  EXPECT_THROW((void)igmp::load_capability_map(std::filesystem::path(IGMP_TEST_TMP_DIR) /
+                                               "no_such_file.capmap"),
+               igmp::IoError);
+}
+
+}  // namespace
