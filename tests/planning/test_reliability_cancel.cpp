@@ -54,9 +54,11 @@ double cancel_once(sj::PlannerVariant variant, std::size_t goals_before_cancel,
   std::thread canceller([&] {
     while (goals_seen.load() < goals_before_cancel || iterations_seen.load() < 5)
       std::this_thread::sleep_for(std::chrono::microseconds(200));
-    iterations_at_cancel.store(iterations_seen.load());
     cancelled_at = Clock::now();
     cancel.store(true);
+    // Read after the store: iteration v + 1 may still start (its check may precede the store),
+    // v + 2 may not. (Reading before the store lets a descheduled canceller miss iterations.)
+    iterations_at_cancel.store(iterations_seen.load());
   });
   // The iteration limit only guards against a hang if cancellation were broken.
   const auto result = problem.solve(igmp::StopCondition::cancel_flag(cancel) ||
@@ -66,7 +68,8 @@ double cancel_once(sj::PlannerVariant variant, std::size_t goals_before_cancel,
 
   EXPECT_EQ(result.status, expected) << igmp::to_string(result.status);
   EXPECT_GE(result.statistics.goals_found, goals_before_cancel);
-  // The iteration in progress when the flag was set may finish; no further one starts.
+  // The iteration in progress when the flag was set may finish, and one more may have passed its
+  // check just before the store; no further one starts.
   EXPECT_LE(result.statistics.iterations, iterations_at_cancel.load() + 1);
   EXPECT_LT(result.statistics.iterations, 1'000'000u);
   const double latency = std::chrono::duration<double>(returned_at - cancelled_at).count();
