@@ -4,6 +4,8 @@
 // with the reported quality by an independent hull evaluation.
 #include <gtest/gtest.h>
 
+#include "planning/spacejustin_test_context.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -44,17 +46,7 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1.
 constexpr std::uint64_t kIterationBudget = 6000;
 
-const sj::PlanningContext& context() {
-  static const sj::PlanningContext instance = [] {
-    sj::PlanningContext::Settings settings;
-    // Shared by the normal and the sanitizer build, so the map is built once per checkout.
-    std::filesystem::create_directories(IGMP_TEST_CACHE_DIR);
-    settings.capability_map_path =
-        (std::filesystem::path(IGMP_TEST_CACHE_DIR) / sj::kRightArmCapabilityMapFile).string();
-    return sj::PlanningContext(settings);
-  }();
-  return instance;
-}
+const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
 
 /// Re-checks a solved result independently of the planner's own bookkeeping. Returns an empty
 /// string when every check holds, else what failed (so a failed re-check can be counted as a

@@ -6,6 +6,8 @@
 //    limit fires, with no goal found; the overshoot past the limit is printed.
 #include <gtest/gtest.h>
 
+#include "planning/spacejustin_test_context.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -19,16 +21,7 @@ namespace {
 namespace sj = igmp::spacejustin;
 using Clock = std::chrono::steady_clock;
 
-const sj::PlanningContext& context() {
-  static const sj::PlanningContext instance = [] {
-    sj::PlanningContext::Settings settings;
-    std::filesystem::create_directories(IGMP_TEST_CACHE_DIR);
-    settings.capability_map_path =
-        (std::filesystem::path(IGMP_TEST_CACHE_DIR) / sj::kRightArmCapabilityMapFile).string();
-    return sj::PlanningContext(settings);
-  }();
-  return instance;
-}
+const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
 
 /// Runs one solve that cannot finish by itself (goal trees are never connected), cancels it from
 /// another thread once it has found `goals_before_cancel` goals (0: right away), and checks

@@ -4,6 +4,8 @@
 // ThreadSanitizer build (--gtest_filter=ReliabilityThreads.*).
 #include <gtest/gtest.h>
 
+#include "planning/spacejustin_test_context.hpp"
+
 #include <array>
 #include <filesystem>
 #include <thread>
@@ -16,16 +18,7 @@ namespace {
 namespace sj = igmp::spacejustin;
 using Result = sj::PlanningProblem::Result;
 
-const sj::PlanningContext& context() {
-  static const sj::PlanningContext instance = [] {
-    sj::PlanningContext::Settings settings;
-    std::filesystem::create_directories(IGMP_TEST_CACHE_DIR);
-    settings.capability_map_path =
-        (std::filesystem::path(IGMP_TEST_CACHE_DIR) / sj::kRightArmCapabilityMapFile).string();
-    return sj::PlanningContext(settings);
-  }();
-  return instance;
-}
+const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
 
 struct Query {
   std::size_t cell;
