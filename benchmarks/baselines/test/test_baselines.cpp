@@ -149,7 +149,8 @@ TEST_F(ClosingTest, ContactsLieOnTheFingerSurfaceAndFarObjectsAreNotTouched) {
   // Centre of the can at the fingertip centroid of the half-closed hand (between the fingers).
   Eigen::Vector3d gcp = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < 5; ++i) {
-    const auto half = 0.5 * (hand.finger_lower_limits(i) + hand.finger_upper_limits(i));
+    const spacejustin::Hand::FingerJoints half =
+        0.5 * (hand.finger_lower_limits(i) + hand.finger_upper_limits(i));
     gcp += hand.finger_base(i) * hand.fingertip(i, half);
   }
   gcp /= 5.0;
