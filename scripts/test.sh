@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The test suite: install what is missing, build (RelWithDebInfo) and run ctest, then build and run
-# the tests again with AddressSanitizer + UndefinedBehaviorSanitizer.
+# The test suite: install what is missing, build (RelWithDebInfo) and run ctest, run the scenario
+# benchmark briefly, build and run the tests again with AddressSanitizer + UndefinedBehaviorSanitizer,
+# run the thread-safety tests under ThreadSanitizer, and fuzz each libFuzzer target for 60 s.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 igmp_install_packages
 cd "$IGMP_ROOT"
@@ -24,4 +25,13 @@ cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIGMP_SANITIZE=addre
 cmake --build build/asan -j"$JOBS"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j"$JOBS" -E install_and_consume
+
+echo "== build + test (ThreadSanitizer: parallel planners sharing one context)"
+cmake -S . -B build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIGMP_SANITIZE=thread \
+  -DIGMP_BUILD_BENCHMARKS=OFF -DIGMP_BUILD_EXAMPLES=OFF >/dev/null
+cmake --build build/tsan -j"$JOBS"
+TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build/tsan --output-on-failure -j"$JOBS"
+
+echo "== fuzz smoke run (60 s per target)"
+"$IGMP_ROOT/scripts/fuzz.sh" 60
 echo "== all tests passed"

@@ -6,6 +6,18 @@ include(GoogleTest)
 # tree of this checkout (the normal and the sanitizer build of scripts/test.sh).
 set(IGMP_TEST_CACHE_DIR "${PROJECT_SOURCE_DIR}/build/cache" CACHE PATH "Cache of test artefacts")
 
+# ThreadSanitizer build (scripts/test.sh): only the thread-safety tests, in one small executable
+# (a TSan build of every layer would double the suite's time and test nothing thread-related).
+if(IGMP_SANITIZE MATCHES "thread")
+  add_executable(igmp_tests_threads ${CMAKE_CURRENT_SOURCE_DIR}/planning/test_reliability_threads.cpp)
+  target_link_libraries(igmp_tests_threads PRIVATE igmp::fcl igmp_warnings GTest::gtest
+                                                   GTest::gtest_main)
+  target_include_directories(igmp_tests_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(igmp_tests_threads PRIVATE IGMP_TEST_CACHE_DIR="${IGMP_TEST_CACHE_DIR}")
+  gtest_discover_tests(igmp_tests_threads DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+  return()
+endif()
+
 # One test executable per layer: few executables (link time on a 2-core machine), and a broken
 # layer does not stop the others from building. Every tests/<layer>/*.cpp joins its layer's binary.
 set(igmp_test_layers core kinematics collision grasp sampling planning)

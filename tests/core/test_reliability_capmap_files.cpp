@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <random>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "igmp/models/spacejustin/capability_map_cache.hpp"
@@ -175,6 +176,17 @@ TEST(DamagedCapabilityMap, InconsistentPayloadUnderValidChecksumsIsBadPayload) {
   put_u32(zero_directions, 40, 0);
   reseal(zero_directions);
   EXPECT_EQ(reason_of(zero_directions), Reason::kBadPayload);
+  // A grid of 60000^3 voxels declared by a small file: rejected before the voxel index is allocated
+  // (it would need ~800 TB), with the limit in the message.
+  Bytes huge_grid = image;
+  for (std::size_t axis = 0; axis < 3; ++axis) put_u32(huge_grid, 208 + 4 * axis, 60000);
+  reseal(huge_grid);
+  EXPECT_EQ(reason_of(huge_grid), Reason::kBadPayload);
+  try {
+    (void)igmp::deserialize_capability_map(huge_grid);
+  } catch (const igmp::FileFormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the limit"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DamagedCapabilityMap, MissingFileIsAnIoError) {

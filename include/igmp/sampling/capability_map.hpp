@@ -211,6 +211,11 @@ struct CapabilityMapBuildReport {
 /// Immutable after construction; `const` queries are thread-safe.
 class CapabilityMap {
  public:
+  /// Largest grid a map may have: 2^26 voxels (a 20 m cube at 5 cm, 4 m at 1 cm). The O(1) voxel
+  /// index costs 4 bytes per voxel (256 MiB at the limit), so the cap also bounds what a damaged or
+  /// hostile file header can make the loader allocate.
+  static constexpr std::size_t kMaxVoxels = std::size_t{1} << 26;
+
   CapabilityMap() : CapabilityMap(CapabilityMapSettings{}, CapabilityMapGrid{}, 0, {}, {}) {}
 
   /// Assembles a map from its stored parts (used by the builder and the file reader).
@@ -264,7 +269,9 @@ class CapabilityMap {
     for (const std::uint32_t d : grid.dims)
       if (d > 65535) return "grid has more than 65535 voxels along an axis";
     const std::size_t voxels = grid.voxel_count();  // <= 2^48: no overflow
-    if (voxels > (std::size_t{1} << 31)) return "grid has too many voxels";
+    if (voxels > kMaxVoxels)
+      return "grid has " + std::to_string(voxels) + " voxels, more than the limit of " +
+             std::to_string(kMaxVoxels);
     const std::size_t per_voxel = words_per_voxel(s);
     if (words.size() != occupied.size() * per_voxel)
       return "payload has " + std::to_string(words.size()) + " words, expected " +
