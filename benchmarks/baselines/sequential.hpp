@@ -83,11 +83,7 @@ class GoalSearch {
       ++st.sampler_empty;
       return std::nullopt;
     }
-    const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    const Eigen::Isometry3d object_T_hand =
-        settings_.orientation == HandOrientationRule::kMainAxis
-            ? hand_pose_main_axis(hand_, *position, centre, settings_.object_main_axis)
-            : hand_pose_cone_rule(hand_, *position, centre, settings_.cone);
+    const Eigen::Isometry3d object_T_hand = planner_hand_pose(hand_, settings_, *position, rng);
     const Eigen::Isometry3d world_T_hand = world_T_object_ * object_T_hand;
     if constexpr (requires { sampler_.pose_reachable(world_T_hand); }) {
       bool reachable;

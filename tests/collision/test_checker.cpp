@@ -12,6 +12,7 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -22,6 +23,7 @@
 
 namespace {
 
+using igmp::Shape;
 using igmp::fcl_backend::ObjectContact;
 using igmp::fcl_backend::SpaceJustinChecker;
 using igmp::spacejustin::GeometryDetail;
@@ -319,6 +321,88 @@ TEST(SpaceJustinChecker, HandSelfCollision) {
   EXPECT_FALSE(checker.is_valid(home));
   checker.set_finger_joints(fingers);
   EXPECT_TRUE(checker.is_valid(home));
+}
+
+// The planning margin around the target object: the kForbidden queries see the object grown by
+// object_padding, the grasp queries the exact object. The middle fingertip sphere is placed a
+// known gap g from the can's side (the sphere centre on the can's mid-height normal), so the
+// expected verdicts follow from g alone.
+TEST(SpaceJustinChecker, ObjectPaddingKeepsTheHandAtADistance) {
+  const auto robot = igmp::spacejustin::make_robot();
+  const auto scene = igmp::spacejustin::make_scene(SceneCell::default_cell());
+  const FingerSet open = igmp::spacejustin::open_fingers(robot.hand);
+  const Eigen::Vector3d centre = scene.world_T_object.translation();
+  const auto hand_at_gap = [&](double gap) {
+    Eigen::Isometry3d world_T_hand = Eigen::Isometry3d::Identity();
+    world_T_hand.linear() =
+        Eigen::AngleAxisd(std::acos(0.0), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Vector3d tip = robot.hand.finger_base(2) * robot.hand.fingertip(2, open[2]);
+    const Eigen::Vector3d wanted =
+        centre + Eigen::Vector3d(-(0.033 + robot.hand.fingertip_radius() + gap), 0, 0);
+    world_T_hand.translation() = wanted - world_T_hand.linear() * tip;
+    return world_T_hand;
+  };
+  SpaceJustinChecker exact(robot, scene);
+  SpaceJustinChecker::Settings margin_5mm;
+  margin_5mm.object_padding = 0.005;
+  SpaceJustinChecker padded(robot, scene, margin_5mm);
+  SpaceJustinChecker::Settings margin_2mm;
+  margin_2mm.object_padding = 0.002;
+  SpaceJustinChecker padded_less(robot, scene, margin_2mm);
+  const Eigen::Isometry3d gap_3mm = hand_at_gap(0.003);
+  EXPECT_FALSE(exact.hand_collides_with_object(gap_3mm, open));
+  EXPECT_TRUE(padded.hand_collides_with_object(gap_3mm, open));        // 3 mm < 5 mm
+  EXPECT_FALSE(padded_less.hand_collides_with_object(gap_3mm, open));  // 3 mm > 2 mm
+  // Grasp queries use the exact object: the fingertip 5 mm deep is allowed, as without padding.
+  const Eigen::Isometry3d deep = hand_at_gap(-0.005);
+  EXPECT_TRUE(padded.hand_collides_with_object(deep, open));
+  EXPECT_FALSE(padded.hand_collides_with_object(deep, open, ObjectContact::kFingertipsAllowed));
+  EXPECT_FALSE(padded.hand_collides_with_object(gap_3mm, open, ObjectContact::kFingertipsAllowed));
+  // Bad margins are named.
+  SpaceJustinChecker::Settings negative;
+  negative.object_padding = -0.001;
+  try {
+    SpaceJustinChecker bad(robot, scene, negative);
+    ADD_FAILURE() << "a negative padding was accepted";
+  } catch (const igmp::InvalidArgumentError& e) {
+    EXPECT_EQ(e.argument(), "settings.object_padding");
+  }
+}
+
+// Obstacle padding: over a large slab, the padded checker at height h gives the exact checker's
+// verdict at h - padding (the slab's top moves up by the padding; its sides are far away). The
+// exact contact height h* is found by bisection, so the oracle is the exact checker itself.
+TEST(SpaceJustinChecker, ObstaclePaddingRaisesTheSlabByThePadding) {
+  const auto robot = igmp::spacejustin::make_robot();
+  igmp::spacejustin::Scene scene = igmp::spacejustin::make_scene(SceneCell::default_cell());
+  scene.obstacles = {Shape::box(Eigen::Vector3d(1.0, 1.0, 0.05),
+                                Eigen::Isometry3d(Eigen::Translation3d(0.5, -0.5, 0.5)), "slab")};
+  scene.world_T_object.translation() = Eigen::Vector3d(3.0, 3.0, 3.0);  // out of the way
+  const FingerSet open = igmp::spacejustin::open_fingers(robot.hand);
+  SpaceJustinChecker exact(robot, scene);
+  SpaceJustinChecker::Settings settings;
+  settings.obstacle_padding = 0.005;
+  SpaceJustinChecker padded(robot, scene, settings);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+  const auto at = [&](double z) {
+    Eigen::Isometry3d p = pose;
+    p.translation() = Eigen::Vector3d(0.5, -0.5, z);
+    return p;
+  };
+  double low = 0.5, high = 1.0;  // the hand collides at low (inside the slab), is free at high
+  ASSERT_TRUE(exact.hand_collides_with_environment(at(low), open));
+  ASSERT_FALSE(exact.hand_collides_with_environment(at(high), open));
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (low + high);
+    (exact.hand_collides_with_environment(at(mid), open) ? low : high) = mid;
+  }
+  EXPECT_FALSE(exact.hand_collides_with_environment(at(high + 0.003), open));
+  EXPECT_TRUE(padded.hand_collides_with_environment(at(high + 0.003), open));
+  EXPECT_TRUE(padded.hand_collides_with_environment(at(high + 0.0049), open));
+  EXPECT_FALSE(padded.hand_collides_with_environment(at(high + 0.0051), open));
+  settings.obstacle_padding = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(SpaceJustinChecker(robot, scene, settings), igmp::InvalidArgumentError);
 }
 
 // Fingertips may touch the object in a grasp, the palm may not.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <utility>
 
 #include "igmp/geometry/shapes.hpp"
@@ -135,6 +136,43 @@ TEST(Shapes, CapsuleBetweenPlacesTheSegment) {
   const Shape degenerate = igmp::capsule_between(a, a, 0.05);
   EXPECT_EQ(std::get<igmp::Capsule>(degenerate.geometry).half_length, 0.0);
   EXPECT_NO_THROW(igmp::validate_shape(degenerate, "s"));
+}
+
+// padded() contains every point within the padding of the original: points on the original's
+// surface pushed out by the padding along random directions stay inside the padded primitive
+// (signed distances from the analytic formulas), and the sizes grow as documented.
+TEST(Shapes, PaddedContainsTheOffsetBody) {
+  const double pad = 0.01;
+  const Shape box = igmp::padded(Shape::box({0.1, 0.2, 0.3}), pad);
+  EXPECT_LT(
+      (std::get<igmp::Box>(box.geometry).half_extents - Eigen::Vector3d(0.11, 0.21, 0.31)).norm(),
+      1e-15);
+  const Shape cylinder = igmp::padded(Shape::cylinder(0.033, 0.061), pad);
+  EXPECT_DOUBLE_EQ(std::get<igmp::Cylinder>(cylinder.geometry).radius, 0.043);
+  EXPECT_DOUBLE_EQ(std::get<igmp::Cylinder>(cylinder.geometry).half_length, 0.071);
+  const Shape capsule = igmp::padded(Shape::capsule(0.02, 0.1), pad);
+  EXPECT_DOUBLE_EQ(std::get<igmp::Capsule>(capsule.geometry).radius, 0.03);
+  EXPECT_DOUBLE_EQ(std::get<igmp::Capsule>(capsule.geometry).half_length, 0.1);
+  EXPECT_DOUBLE_EQ(std::get<igmp::Sphere>(igmp::padded(Shape::sphere(0.05), pad).geometry).radius,
+                   0.06);
+  EXPECT_EQ(igmp::padded(Shape::box({0.1, 0.1, 0.1}), 0.0).geometry.index(), 0u);
+  // A cylinder point pushed out by < pad along any direction is inside the padded cylinder.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double angle = 3.14159 * u(rng), z = 0.061 * u(rng);
+    const Eigen::Vector3d on_side(0.033 * std::cos(angle), 0.033 * std::sin(angle), z);
+    const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const Eigen::Vector3d p = on_side + 0.999 * pad * dir;
+    EXPECT_LE(std::hypot(p.x(), p.y()), 0.043);
+    EXPECT_LE(std::abs(p.z()), 0.071);
+  }
+  // Meshes and bad paddings are refused with the argument named.
+  const Shape mesh = igmp::tessellated(Shape::box({0.1, 0.1, 0.1}));
+  EXPECT_THROW((void)igmp::padded(mesh, pad), igmp::InvalidArgumentError);
+  EXPECT_THROW((void)igmp::padded(Shape::box({0.1, 0.1, 0.1}), -0.01), igmp::InvalidArgumentError);
+  EXPECT_THROW((void)igmp::padded(Shape::box({0.1, 0.1, 0.1}), std::nan("")),
+               igmp::InvalidArgumentError);
 }
 
 TEST(Shapes, ValidationNamesTheArgument) {

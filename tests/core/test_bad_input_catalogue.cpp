@@ -304,6 +304,9 @@ TEST(BadInputCatalogue, PlannerProbabilityOutOfRange) {
   igmp::GraspMotionPlannerSettings s;
   s.explore_probability = 1.5;
   expect_invalid([&] { s.validate(); }, "settings.explore_probability");
+  igmp::GraspMotionPlannerSettings roll;
+  roll.main_axis_around_probability = -0.1;
+  expect_invalid([&] { roll.validate(); }, "settings.main_axis_around_probability");
 }
 
 TEST(BadInputCatalogue, PlannerRangeZero) {

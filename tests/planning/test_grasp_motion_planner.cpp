@@ -26,25 +26,29 @@ constexpr int kSeeds = 20;
 #endif
 
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
-// measured at commit a51b6a0 + this test, minus one as a margin. Issue 5 asks for >= 19 of 20 on
-// every cell: the tabletop cells meet it with PCA-RRT, CAP-RRT meets it only on the obstacle-free
-// tabletop cells, and the cupboard cells fall far short (the start tree stays in the pocket between
-// the table and the cupboard front). The counts are what the planner does today, so a regression
-// fails this test; cells measured at 0 are reported as skipped, not asserted.
+// measured with this test's checks at the commit that set them (5 mm object padding, PCA-RRT
+// drawing both main-axis rolls, 30000 iterations), minus one as a margin. Issue 5 asks for
+// >= 19 of 20 on every cell: all four tabletop cells meet it with PCA-RRT, three with CAP-RRT,
+// and CAP-RRT's obstacle-free cupboard can; the other cupboard cells fall short (few goal trees
+// connect through the cupboard's opening, and with obstacles its 2 cm gaps; 3 PCA-RRT paths in
+// the cupboard failed the 4x re-check, fingertips grazing the side wall). The counts are what
+// the planner does today, so a regression fails this test; cells measured at 0 would be reported
+// as skipped, not asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
-  static constexpr int kTable[8][2] = {{19, 20},  // tabletop-free-can
-                                       {18, 20},  // tabletop-free-bottle
-                                       {9, 20},   // tabletop-obstacles-can
-                                       {7, 20},   // tabletop-obstacles-bottle
-                                       {8, 1},    // cupboard-free-can
-                                       {5, 0},    // cupboard-free-bottle
-                                       {0, 0},    // cupboard-obstacles-can
-                                       {0, 0}};   // cupboard-obstacles-bottle
+  static constexpr int kTable[8][2] = {{20, 20},  // tabletop-free-can
+                                       {20, 20},  // tabletop-free-bottle
+                                       {18, 20},  // tabletop-obstacles-can
+                                       {20, 20},  // tabletop-obstacles-bottle
+                                       {20, 17},  // cupboard-free-can
+                                       {17, 8},   // cupboard-free-bottle
+                                       {4, 2},    // cupboard-obstacles-can
+                                       {1, 17}};  // cupboard-obstacles-bottle
   return kTable[cell][variant == sj::PlannerVariant::kCapRrt ? 0 : 1];
 }
-// A deterministic budget (no wall clock in tests): iterations of Alg. 1.
-constexpr std::uint64_t kIterationBudget = 6000;
+// A deterministic budget (no wall clock in tests): iterations of Alg. 1 (about 0.5-2 s of
+// planning per failed run on the 2-core CI machine).
+constexpr std::uint64_t kIterationBudget = 30000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
 
@@ -66,6 +70,8 @@ std::string verify_result(sj::PlanningProblem& problem, const sj::PlanningProble
   // 1. The arm path, 4x finer than the planning resolution, fingers open.
   auto collision = problem.settings().collision;
   collision.motion_resolution /= 4.0;
+  collision.object_padding = 0.0;  // the exact geometry, not the planner's safety margins
+  collision.obstacle_padding = 0.0;
   igmp::fcl_backend::SpaceJustinChecker fine(robot, problem.scene(), collision);
   for (std::size_t i = 0; i < result.approach_begin; ++i) {
     for (std::size_t f = 0; f < open.size(); ++f)

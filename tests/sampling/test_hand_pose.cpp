@@ -239,6 +239,43 @@ TEST(HandPoseMainAxis, CanMainAxisFromTheSide) {
   EXPECT_GT(T.linear().col(0).z(), 0.9);
 }
 
+TEST(HandPoseMainAxis, FingersAroundWrapTheAxis) {
+  igmp::Rng rng(14);
+  int checked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Case c = random_case(rng, i);
+    const Vector3 axis = igmp::random_unit_vector(rng) * igmp::uniform(rng, 0.1, 3.0);
+    const Isometry3 T = igmp::hand_pose_main_axis(c.p, c.centre, c.approach, c.palm_x, axis,
+                                                  igmp::MainAxisRoll::kFingersAround);
+    expect_valid_aimed_pose(T, c);
+    const Vector3 d = (c.centre - c.p).normalized();
+    if (d.cross(axis).norm() < 1e-6 * axis.norm()) continue;
+    ++checked;
+    // Seen along the approach the palm x axis is perpendicular to the main axis, on the
+    // documented side: it is d x axis / |d x axis|, so d x X points along -axis.
+    const Vector3 Xp = unit_perpendicular(T.linear() * c.palm_x.normalized(), d);
+    EXPECT_LT(std::abs(Xp.dot(axis.normalized())), 1e-9) << "case " << i;
+    EXPECT_LT((Xp - d.cross(axis).normalized()).norm(), 1e-9) << "case " << i;
+    EXPECT_LT(d.cross(Xp).dot(axis), 0.0);
+  }
+  EXPECT_GT(checked, 2500);
+}
+
+TEST(HandPoseMainAxis, CanFromTheSideWithFingersAround) {
+  // Can axis z, hand at (-0.1, -0.1, 0.02): d x z = (1, -1, 0) / sqrt 2 by hand, and the hand's y
+  // axis (toward the little finger on SpaceJustin) points down the axis.
+  const Isometry3 T = igmp::hand_pose_main_axis(
+      Vector3(-0.1, -0.1, 0.02), Vector3::Zero(), Vector3::UnitZ(), Vector3::UnitX(),
+      Vector3::UnitZ(), igmp::MainAxisRoll::kFingersAround);
+  EXPECT_LT((T.linear().col(0) - Vector3(1.0, -1.0, 0.0) / std::sqrt(2.0)).norm(), 1e-12);
+  EXPECT_LT(T.linear().col(1).z(), -0.9);
+  // Along the axis both readings fall back to the object's x axis.
+  const Isometry3 top = igmp::hand_pose_main_axis(
+      Vector3(0, 0, 0.15), Vector3::Zero(), Vector3::UnitZ(), Vector3::UnitX(), Vector3::UnitZ(),
+      igmp::MainAxisRoll::kFingersAround);
+  EXPECT_LT((top.linear().col(0) - Vector3::UnitX()).norm(), 1e-12);
+}
+
 TEST(HandPoseMainAxis, AxisAlongTheApproachFallsBackToObjectX) {
   // Top grasp of a can: approach along -z, main axis z: the roll uses the object's x axis.
   const Isometry3 T = igmp::hand_pose_main_axis(

@@ -203,6 +203,36 @@ inline Shape tessellated(const Shape& shape, const TessellationSettings& setting
   return {tessellate(shape.geometry, settings), shape.frame_T_shape, shape.name};
 }
 
+/// The shape grown by `padding` (m, >= 0) so that it contains every point within `padding` of
+/// the original (a safety margin for planning): box half extents, cylinder radius and half length
+/// grow by `padding` (a superset of the exact offset body at edges and corners); capsule and
+/// sphere radii grow by it (exact). Pose and name are kept. Throws InvalidArgumentError for a
+/// negative or non-finite padding, and for a triangle mesh (pad the primitive, then tessellate).
+inline Shape padded(const Shape& shape, double padding) {
+  require_finite(padding, "padding");
+  if (padding < 0.0)
+    throw InvalidArgumentError("padding", "must be >= 0, got " + std::to_string(padding));
+  Shape out = shape;
+  std::visit(
+      [&](auto& g) {
+        using G = std::decay_t<decltype(g)>;
+        if constexpr (std::is_same_v<G, Box>) {
+          g.half_extents.array() += padding;
+        } else if constexpr (std::is_same_v<G, Cylinder>) {
+          g.radius += padding;
+          g.half_length += padding;
+        } else if constexpr (std::is_same_v<G, Capsule> || std::is_same_v<G, Sphere>) {
+          g.radius += padding;
+        } else {
+          throw InvalidArgumentError("shape", "'" + shape.name +
+                                                  "' is a triangle mesh, which cannot be padded; "
+                                                  "pad the primitive before tessellating it");
+        }
+      },
+      out.geometry);
+  return out;
+}
+
 /// Volume enclosed by a closed, outward-oriented mesh (divergence theorem); for tests and sanity
 /// checks of tessellations.
 inline double mesh_volume(const TriangleMesh& mesh) {

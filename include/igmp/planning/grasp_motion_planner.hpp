@@ -88,6 +88,12 @@ struct GraspMotionPlannerSettings {
   ConeRollSettings cone;
   /// Object main axis of inertia in the object frame, for kMainAxis.
   Eigen::Vector3d object_main_axis = Eigen::Vector3d::UnitZ();
+  /// For kMainAxis: the probability that a sampled hand position gets the kFingersAround roll
+  /// rather than kFingersAlong (hand_pose.hpp; both read "palm parallel to the main axis"). Our
+  /// choice, 0.5: on SpaceJustin, kFingersAlong alone finds no side grasps (PCA-RRT solved 4/20
+  /// and 0/20 seeds in the cupboard, where the shelf closes the top grasps) and kFingersAround
+  /// alone loses the top grasps (6/20 instead of 20/20 on the tabletop can with obstacles).
+  double main_axis_around_probability = 0.5;
   /// Retreat seeding of every goal tree (our addition; the thesis grows goal trees from the grasp
   /// configuration alone): the hand is backed off along its approach axis in `retreat_steps`
   /// straight steps of up to `retreat_distance` in total (IK seeded with the previous step, each
@@ -115,6 +121,7 @@ struct GraspMotionPlannerSettings {
     };
     probability(explore_probability, "settings.explore_probability");
     probability(connect_probability, "settings.connect_probability");
+    probability(main_axis_around_probability, "settings.main_axis_around_probability");
     require_positive(range, "settings.range");
     require_finite(min_icr_quality, "settings.min_icr_quality");
     if (min_icr_quality < 0.0)
@@ -164,6 +171,23 @@ class TimedChecker {
 };
 
 }  // namespace detail
+
+/// Alg. 2 line 3: the full hand pose object_T_hand of a sampled hand position (object frame,
+/// centre at the origin) by the settings' orientation rule (section 4.1.3). Draws from `rng` only
+/// for kMainAxis with a main_axis_around_probability strictly between 0 and 1.
+template <Hand H>
+[[nodiscard]] Eigen::Isometry3d planner_hand_pose(const H& hand,
+                                                  const GraspMotionPlannerSettings& settings,
+                                                  const Eigen::Vector3d& object_p_hand, Rng& rng) {
+  const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  if (settings.orientation == HandOrientationRule::kMainAxis) {
+    const double p = settings.main_axis_around_probability;
+    const bool around = p >= 1.0 || (p > 0.0 && uniform01(rng) < p);
+    return hand_pose_main_axis(hand, object_p_hand, centre, settings.object_main_axis,
+                               around ? MainAxisRoll::kFingersAround : MainAxisRoll::kFingersAlong);
+  }
+  return hand_pose_cone_rule(hand, object_p_hand, centre, settings.cone);
+}
 
 /// Algorithms 1-3 of the thesis over an arm `Arm` (igmp::Kinematics), its inverse kinematics
 /// `Ik`, a hand `HandType`, a collision checker `Checker` (ArmHandChecker), a hand-position
@@ -353,7 +377,7 @@ class GraspMotionPlanner {
         ++stats().hand_samples_rejected;
         return std::nullopt;
       }
-      const Eigen::Isometry3d object_T_hand = planner.hand_pose(*position);  // line 3
+      const Eigen::Isometry3d object_T_hand = planner.hand_pose(*position, rng);  // line 3
       const Eigen::Isometry3d world_T_hand = planner.world_T_object_ * object_T_hand;
       if constexpr (requires { planner.sampler_.pose_reachable(world_T_hand); }) {
         bool reachable;
@@ -501,11 +525,8 @@ class GraspMotionPlanner {
     }
   };
 
-  [[nodiscard]] Eigen::Isometry3d hand_pose(const Eigen::Vector3d& object_p_hand) const {
-    const Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // object frame origin = its centre
-    if (settings_.orientation == HandOrientationRule::kMainAxis)
-      return hand_pose_main_axis(hand_, object_p_hand, centre, settings_.object_main_axis);
-    return hand_pose_cone_rule(hand_, object_p_hand, centre, settings_.cone);
+  [[nodiscard]] Eigen::Isometry3d hand_pose(const Eigen::Vector3d& object_p_hand, Rng& rng) const {
+    return planner_hand_pose(hand_, settings_, object_p_hand, rng);
   }
 
   [[nodiscard]] bool arm_within_limits(const Configuration& q) const {

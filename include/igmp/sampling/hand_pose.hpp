@@ -148,19 +148,34 @@ struct ConePlaneIntersection {
                                  detail::pca_perpendicular_part(x_new, frame.direction));
 }
 
+/// The two readings of "the palm parallel to the main axis" (section 4.1.1). For a side approach
+/// every roll keeps the palm plane parallel to the axis, so the rule needs an in-palm direction:
+enum class MainAxisRoll {
+  /// The palm x axis (toward the fingers) along the projected axis: the fingers run along it.
+  kFingersAlong,
+  /// The palm x axis perpendicular to the axis, x_new = d x a / |d x a| (d the approach
+  /// direction): the fingers wrap around the axis and spread along it, which gives "each finger a
+  /// greater space to be placed on" (section 4.2, validGoal). Then d x x_new = -a_perp: a hand
+  /// whose frame y (approach x palm-x) runs from the index toward the little finger, like
+  /// SpaceJustin's, has its index finger on the +a side.
+  kFingersAround,
+};
+
 /// The main-axis rule used by PCA-RRT (section 4.1.1, after [27]): the palm parallel to the
 /// object's main axis of inertia `object_main_axis` (object frame, any length > 0): the palm x axis
 /// is turned onto the main axis projected perpendicular to the approach direction, on the side of
 /// the axis' sign (x . axis >= 0). When the approach runs along the main axis (a top grasp of a
 /// can) every roll is parallel to it; then the object's x axis, or its y axis if x is parallel to
 /// the approach too, is used instead. Throws as hand_pose_with_roll_target() and for a zero axis.
-/// Note: with the palm x axis pointing toward the fingers, this makes the fingers run along the
-/// main axis; pass a perpendicular axis to have them wrap around it.
-[[nodiscard]] inline Isometry3 hand_pose_main_axis(const Vector3& object_p_hand,
-                                                   const Vector3& object_p_centre,
-                                                   const Vector3& hand_approach,
-                                                   const Vector3& hand_palm_x,
-                                                   const Vector3& object_main_axis) {
+/// This is `roll` = kFingersAlong (the default); kFingersAround turns the palm x axis onto
+/// d x axis instead (same fallback when the approach runs along the axis). Measured on
+/// SpaceJustin (3000 uniform samples of the goal region A, eq. 4.4): side approaches give no
+/// valid grasp with kFingersAlong on the can or the bottle, 195/612 and 123/656 with
+/// kFingersAround; top approaches favour kFingersAlong in the tabletop-with-obstacles cell.
+[[nodiscard]] inline Isometry3 hand_pose_main_axis(
+    const Vector3& object_p_hand, const Vector3& object_p_centre, const Vector3& hand_approach,
+    const Vector3& hand_palm_x, const Vector3& object_main_axis,
+    MainAxisRoll roll = MainAxisRoll::kFingersAlong) {
   const auto frame =
       detail::pca_approach_frame(object_p_hand, object_p_centre, hand_approach, hand_palm_x);
   require_finite(object_main_axis, "object_main_axis");
@@ -168,7 +183,10 @@ struct ConePlaneIntersection {
   if (!(axis_norm > 1e-12))
     throw InvalidArgumentError("object_main_axis",
                                "is zero: " + detail::format_values(object_main_axis));
-  Vector3 target = detail::pca_perpendicular_part(object_main_axis / axis_norm, frame.direction);
+  const Vector3 axis = object_main_axis / axis_norm;
+  Vector3 target = roll == MainAxisRoll::kFingersAlong
+                       ? detail::pca_perpendicular_part(axis, frame.direction)
+                       : Vector3(frame.direction.cross(axis));
   if (target.norm() < 1e-9)
     target = detail::pca_perpendicular_part(Vector3::UnitX(), frame.direction);
   if (target.norm() < 1e-9)
@@ -203,9 +221,10 @@ template <Hand H>
 template <Hand H>
 [[nodiscard]] Isometry3 hand_pose_main_axis(const H& hand, const Vector3& object_p_hand,
                                             const Vector3& object_p_centre,
-                                            const Vector3& object_main_axis) {
+                                            const Vector3& object_main_axis,
+                                            MainAxisRoll roll = MainAxisRoll::kFingersAlong) {
   return hand_pose_main_axis(object_p_hand, object_p_centre, hand.approach_axis(),
-                             detail::pca_palm_x_axis(hand), object_main_axis);
+                             detail::pca_palm_x_axis(hand), object_main_axis, roll);
 }
 
 }  // namespace igmp

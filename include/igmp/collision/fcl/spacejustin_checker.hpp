@@ -60,6 +60,16 @@ struct SpaceJustinCheckerSettings {
   GeometryDetail detail = GeometryDetail::kSimple;
   /// Largest joint step (rad, max norm) between interpolated states in is_valid_motion.
   double motion_resolution = 0.01;
+  /// Safety margin (m) between the hand/arm and the target object in is_valid, is_valid_motion
+  /// and hand_collides_with_object(kForbidden): those test against the object grown by this much
+  /// (geometry/shapes.hpp padded()). Interpolated motion checks can step over a thin overlap
+  /// between two samples; the margin keeps the open fingers, which pass close to the object on
+  /// the final approach, clear of it at any finer resolution. The grasp queries (is_valid_grasp,
+  /// kFingertipsAllowed) use the exact object. 0: the exact object everywhere.
+  double object_padding = 0.0;
+  /// Safety margin (m) around the static obstacles (table, cupboard, obstacle objects) in every
+  /// query: they are grown by this much (padded()) before tessellation. 0: exact obstacles.
+  double obstacle_padding = 0.0;
   /// Tessellation used for GeometryDetail::kDetailed.
   TessellationSettings tessellation = {};
 };
@@ -90,6 +100,14 @@ class SpaceJustinChecker {
                      Settings settings = {})
       : robot_(robot), settings_(settings) {
     require_positive(settings.motion_resolution, "settings.motion_resolution");
+    require_finite(settings.obstacle_padding, "settings.obstacle_padding");
+    if (settings.obstacle_padding < 0.0)
+      throw InvalidArgumentError("settings.obstacle_padding",
+                                 "must be >= 0, got " + std::to_string(settings.obstacle_padding));
+    require_finite(settings.object_padding, "settings.object_padding");
+    if (settings.object_padding < 0.0)
+      throw InvalidArgumentError("settings.object_padding",
+                                 "must be >= 0, got " + std::to_string(settings.object_padding));
     require_valid_pose(scene.world_T_object, "scene.world_T_object");
     validate_shape(scene.object_shape, "scene.object_shape");
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
@@ -321,13 +339,23 @@ class SpaceJustinChecker {
     for (std::size_t b = 0; b < model_.body_count(); ++b)
       for (const Shape& shape : model_.body(b).shapes)
         add_object(shape, static_cast<int>(b), poses[b]);
-    for (const Shape& obstacle : scene.obstacles)
+    for (const Shape& exact : scene.obstacles) {
+      const Shape obstacle =
+          settings_.obstacle_padding > 0.0 ? padded(exact, settings_.obstacle_padding) : exact;
       add_object(detailed ? tessellated(obstacle, settings_.tessellation) : obstacle, kObstacle,
                  Eigen::Isometry3d::Identity());
+    }
     const Shape object_shape =
         detailed ? tessellated(scene.object_shape, settings_.tessellation) : scene.object_shape;
     add_object(object_shape, kObject, world_T_object_);
     object_index_ = objects_.size() - 1;
+    padded_object_index_ = object_index_;
+    if (settings_.object_padding > 0.0) {
+      const Shape grown = padded(scene.object_shape, settings_.object_padding);
+      add_object(detailed ? tessellated(grown, settings_.tessellation) : grown, kObject,
+                 world_T_object_);
+      padded_object_index_ = objects_.size() - 1;
+    }
     // userData pointers are taken only now: infos_ no longer grows.
     for (std::size_t o = 0; o < objects_.size(); ++o) objects_[o]->setUserData(&infos_[o]);
 
@@ -432,7 +460,8 @@ class SpaceJustinChecker {
 
   [[nodiscard]] bool touches_object(std::size_t o, ObjectContact contact) {
     if (contact == ObjectContact::kFingertipsAllowed && may_touch_object_[o]) return false;
-    const detail::TightObject& object = *objects_[object_index_];
+    const detail::TightObject& object =
+        *objects_[contact == ObjectContact::kForbidden ? padded_object_index_ : object_index_];
     return objects_[o]->box().overlaps(object.box()) && narrow_phase(*objects_[o], object);
   }
 
@@ -480,6 +509,7 @@ class SpaceJustinChecker {
   std::vector<std::unique_ptr<detail::TightObject>> objects_;
   std::vector<Info> infos_;
   std::size_t object_index_ = 0;
+  std::size_t padded_object_index_ = 0;      // == object_index_ without padding
   std::vector<std::size_t> hand_objects_;    // palm + phalanges
   std::vector<std::size_t> arm_objects_;     // right arm links, wrist first
   std::vector<std::size_t> moving_objects_;  // hand then arm

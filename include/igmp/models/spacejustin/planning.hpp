@@ -176,8 +176,14 @@ class PlanningChecker {
 /// Settings of one SpaceJustin planning problem.
 struct ProblemSettings {
   PlannerVariant variant = PlannerVariant::kCapRrt;
-  /// Collision geometry (Table 6.6) and motion resolution.
-  fcl_backend::SpaceJustinChecker::Settings collision{};
+  /// Collision geometry (Table 6.6), motion resolution (0.01 rad) and a 5 mm safety margin around
+  /// the target object that keeps planned paths valid at finer resolutions (the planner tests
+  /// re-check them 4x finer against the exact geometry; without it ~2 % of the solved paths
+  /// failed there, fingertips grazing the object). The obstacles stay exact: a 5 mm obstacle
+  /// margin as well removed the last re-check failures but cost more successes than it saved
+  /// (CAP-RRT, seeds 1-20: 11 instead of 18 on the tabletop can with obstacles, 0 instead of 4 on
+  /// the cupboard can with obstacles, whose 2 cm gaps it halves).
+  fcl_backend::SpaceJustinChecker::Settings collision{.object_padding = 0.005};
   PointshellSettings pointshell{};
   GraspEvaluatorSettings grasp{};
   PcaSamplerSettings pca{};
