@@ -220,7 +220,8 @@ class SpaceJustinChecker {
   }
 
   /// Every colliding pair at q (no early exit; for diagnostics and tests): names "body/shape",
-  /// "obstacle/<name>" or "object". Limits are not considered.
+  /// "obstacle/<name>" or "object". Limits are not considered. With object_padding > 0 the grown
+  /// object is listed too (as "object"), so a pair within the margin shows up as is_valid sees it.
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> contacts(const Configuration& q) {
     require_finite(q, "q");
     place_arm(q);
