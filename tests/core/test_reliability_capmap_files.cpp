@@ -18,6 +18,7 @@
 #include "igmp/sampling/capability_map.hpp"
 #include "igmp/sampling/capability_map_io.hpp"
 #include "igmp/sampling/detail/capmap_hash.hpp"
+#include "sampling/capability_map_file_edit.hpp"
 
 namespace {
 
@@ -69,18 +70,9 @@ std::optional<Reason> reason_of(const Bytes& bytes,
   return std::nullopt;
 }
 
-void put_u32(Bytes& b, std::size_t at, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) b[at + i] = static_cast<std::byte>((v >> (8 * i)) & 0xffu);
-}
-void put_u64(Bytes& b, std::size_t at, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<std::byte>((v >> (8 * i)) & 0xffu);
-}
-/// Recomputes both checksums after a deliberate edit.
-void reseal(Bytes& b) {
-  put_u64(b, 232, igmp::detail::fnv1a64(std::span<const std::byte>(b.data(), 232)));
-  put_u64(b, b.size() - 8,
-          igmp::detail::fnv1a64(std::span<const std::byte>(b.data(), b.size() - 8)));
-}
+using igmp::test::put_u32;
+using igmp::test::put_u64;
+using igmp::test::reseal;
 
 TEST(DamagedCapabilityMap, GoodMapLoadsFromMemoryAndDisk) {
   ASSERT_GT(coarse_map().occupied_voxels().size(), 10u);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "igmp/sampling/capability_map_io.hpp"
+#include "sampling/capability_map_file_edit.hpp"
 #include "sampling/test_capability_arm.hpp"
 
 namespace {
@@ -26,18 +27,9 @@ Reason reason_of(const Bytes& bytes, const igmp::CapabilityMapFileExpectation& e
   return Reason::kBadPayload;
 }
 
-void put_u64(Bytes& b, std::size_t offset, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) b[offset + i] = static_cast<std::byte>((v >> (8 * i)) & 0xffu);
-}
-void put_u32(Bytes& b, std::size_t offset, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) b[offset + i] = static_cast<std::byte>((v >> (8 * i)) & 0xffu);
-}
-// Recomputes both checksums, as a (buggy) writer with a valid checksum would have produced.
-void reseal(Bytes& b) {
-  put_u64(b, 232, igmp::detail::fnv1a64(std::span<const std::byte>(b.data(), 232)));
-  put_u64(b, b.size() - 8,
-          igmp::detail::fnv1a64(std::span<const std::byte>(b.data(), b.size() - 8)));
-}
+using igmp::test::put_u32;
+using igmp::test::put_u64;
+using igmp::test::reseal;
 
 TEST(CapabilityMapFile, RoundTripIsIdentical) {
   const CapabilityMap& map = capmap_test::small_map();
