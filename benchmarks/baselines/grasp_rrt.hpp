@@ -12,12 +12,16 @@
 /// 1. picks the least-used non-empty bin (ties: the first), counts the use, and a uniformly drawn
 ///    node in it;
 /// 2. aims the hand at the object: the target is the pointshell point closest to the GCP; the
-///    desired motion moves the GCP toward it and turns the approach axis toward it;
+///    desired motion moves the GCP toward it and turns the approach axis toward it; at the
+///    surface (or inside) the GCP keeps its last heading, since our GCP is where the object sits
+///    in the closed hand, not a palm point that touches first as in Simox;
 /// 3. moves by damped-pseudo-inverse Jacobian steps limited to `max_step_translation` (10 mm) and
-///    `max_step_rotation` (10 deg), up to `max_approach_steps` (300); every step is a
-///    motion-checked edge added to the tree; it stops at the first step that would collide or leave
-///    the joint limits, when the GCP is within `stop_distance` of the target, or after the step
-///    budget;
+///    `max_step_rotation` (10 deg), joints clamped at their limits, up to `max_approach_steps`
+///    (300); every step is a motion-checked edge added to the tree; it stops when the hand
+///    touches: the first step that would collide is halved `contact_refinements` times to end
+///    within 1/8 step of the contact (it also stops when the joint limits block every motion,
+///    when the GCP has gone `max_inside_travel_factor` object radii through the object, or after
+///    the step budget);
 /// 4. closes the hand where it stopped (FingerCloser) and accepts the grasp when >= `min_contacts`
 ///    (3) fingers touch, the epsilon quality is >= `min_epsilon` (0.01) and the closed hand is
 ///    valid for the checker's grasp test (fingertips may touch the target).
@@ -30,6 +34,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -69,8 +74,18 @@ struct GraspRrtSettings {
   double max_step_translation = 0.010;
   double max_step_rotation = 10.0 * std::numbers::pi / 180.0;
   std::size_t max_approach_steps = 300;
-  /// The approach ends when the GCP is this close to its target point (m) [E].
-  double stop_distance = 0.002;
+  /// Closer than this to its target point (or inside the object) the GCP keeps its last heading
+  /// instead of re-aiming at the closest point, which is undefined there (m) [E].
+  double heading_freeze_distance = 0.002;
+  /// Halvings of a colliding approach step that look for the last free fraction: with 3 the
+  /// approach stops within 1/8 of a step (<= 1.25 mm of GCP travel) of the first touch [E].
+  std::size_t contact_refinements = 3;
+  /// The approach gives up when the GCP has moved this many object radii (the pointshell's
+  /// torque length) at or inside the surface without the hand touching [E].
+  double max_inside_travel_factor = 2.0;
+  /// A Jacobian step whose largest joint change is below this (rad) means the joint limits
+  /// block the approach [E].
+  double min_joint_step = 1e-6;
   /// Damping of the pseudo-inverse (keeps steps bounded near singularities) [E].
   double damping = 1e-3;
   /// Acceptance of a closed hand.
@@ -90,6 +105,17 @@ struct GraspRrtStatistics {
   std::uint64_t grasps_closed = 0;       ///< closings evaluated
   std::uint64_t grasps_low_quality = 0;  ///< closings with too few contacts or low epsilon
   std::uint64_t grasps_colliding = 0;    ///< good closings rejected by the grasp collision test
+  /// Why the approaches ended: the GCP went through the object without a touch, the joint
+  /// limits blocked every useful motion, the next step collided (the hand touched the object or
+  /// hit the scene), the step budget was used up.
+  std::uint64_t approach_passed = 0;
+  std::uint64_t approach_joint_limit = 0;
+  std::uint64_t approach_collision = 0;
+  std::uint64_t approach_budget = 0;
+  /// Closings by number of fingers in contact (0..5; more fingers count in the last entry).
+  std::array<std::uint64_t, 6> contact_histogram{};
+  std::uint64_t grasps_force_closure = 0;  ///< closings with >= min_contacts in force closure
+  double best_epsilon = 0.0;               ///< largest epsilon of any closing
   std::size_t tree_size = 0;
   std::size_t binned_nodes = 0;
   double seconds_total = 0.0;
@@ -107,6 +133,8 @@ struct GraspRrtResult {
   std::vector<F> grasp_fingers;
   std::vector<std::vector<F>> closing;
   std::size_t contacts = 0;
+  /// Per finger: the pointshell index of its contact at the grasp, or ClosedHand::kNoContact.
+  std::vector<std::uint32_t> contact_points;
   double epsilon = 0.0;
   Eigen::Isometry3d world_T_hand = Eigen::Isometry3d::Identity();
   GraspRrtStatistics statistics;
@@ -193,8 +221,12 @@ class GraspRrt {
     if (settings.closing_steps == 0)
       throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
     world_points_.reserve(shell.size());
-    for (std::size_t p = 0; p < shell.size(); ++p)
+    world_normals_.reserve(shell.size());
+    for (std::size_t p = 0; p < shell.size(); ++p) {
       world_points_.push_back(world_T_object * shell.point(p));
+      world_normals_.push_back(world_T_object.linear() * shell.normal(p));
+    }
+    object_size_ = shell.torque_length();
     // GCP: centroid of the fingertips at the half-closed posture, hand frame.
     gcp_hand_.setZero();
     for (std::size_t i = 0; i < hand.finger_count(); ++i) {
@@ -307,37 +339,73 @@ class GraspRrt {
     ++uses_[bin];
     std::size_t node = members_[bin][uniform_index(rng, members_[bin].size())];
     Q q = tree.configuration(node);
-    for (std::size_t step = 0; step < settings_.max_approach_steps; ++step) {
+    // Approach (FACTS.md §7): the GCP heads for the closest object point, the approach axis turns
+    // toward it, until the hand touches. Our GCP lies between the fingers where the object sits
+    // in a grasp (not on the palm as Simox' GCPs do), so reaching the surface point is no reason
+    // to stop: once the GCP is at or inside the surface it keeps its last heading until some part
+    // of the hand would touch (the next step collides) — the object then fills the hand.
+    Eigen::Vector3d heading = Eigen::Vector3d::Zero();
+    double inside_travel = 0.0;
+    bool stopped = false;
+    for (std::size_t step = 0; step < settings_.max_approach_steps && !stopped; ++step) {
       if (stop.should_stop(st.iterations)) return false;
       Eigen::Isometry3d world_T_hand;
       const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = jacobian_at(q, world_T_hand);
       const Eigen::Vector3d gcp = gcp_world(world_T_hand);
-      const Eigen::Vector3d target = world_points_[closest_point(gcp)];
-      Eigen::Vector3d dx = target - gcp;
+      const std::size_t closest = closest_point(gcp);
+      const Eigen::Vector3d dx = world_points_[closest] - gcp;
       const double distance = dx.norm();
-      if (distance < settings_.stop_distance) break;
+      const bool inside = dx.dot(world_normals_[closest]) > 0.0;  // the surface faces away
+      double travel = settings_.max_step_translation;
+      if (!inside && distance > settings_.heading_freeze_distance) {
+        heading = dx / distance;
+        travel = std::min(travel, distance);
+      } else {
+        if (heading.isZero())
+          heading = inside ? Eigen::Vector3d(-world_normals_[closest]) : dx / distance;
+        inside_travel += travel;
+        if (inside_travel > settings_.max_inside_travel_factor * object_size_) {
+          ++st.approach_passed;
+          break;
+        }
+      }
       const Eigen::Vector3d approach =
           world_T_hand.linear() * Eigen::Vector3d(hand_.approach_axis());
-      const Eigen::Vector3d aim = dx / distance;
-      Eigen::Vector3d axis = approach.cross(aim);
-      const double angle = std::atan2(axis.norm(), approach.dot(aim));
+      const Eigen::Vector3d axis = approach.cross(heading);
+      const double angle = std::atan2(axis.norm(), approach.dot(heading));
       Eigen::Vector3d w = Eigen::Vector3d::Zero();
       if (axis.norm() > 1e-12) w = axis.normalized() * std::min(angle, settings_.max_step_rotation);
-      if (distance > settings_.max_step_translation)
-        dx *= settings_.max_step_translation / distance;
       // The Jacobian is for the hand frame origin; the GCP moves by v + w x (gcp - origin).
       Eigen::Matrix<double, 6, 1> twist;
-      twist.head<3>() = dx - w.cross(gcp - world_T_hand.translation());
+      twist.head<3>() = travel * heading - w.cross(gcp - world_T_hand.translation());
       twist.tail<3>() = w;
-      const Eigen::Matrix<double, 6, 6> jjt =
-          jac * jac.transpose() + settings_.damping * Eigen::Matrix<double, 6, 6>::Identity();
-      const Q dq = jac.transpose() * jjt.ldlt().solve(twist);
-      const Q next = q + dq;
+      const Q dq = limited_step(q, jac, twist);
       ++st.approach_steps;
-      if (!core.in_bounds(next) || !clock.is_valid_motion(q, next)) break;
+      if (!(dq.cwiseAbs().maxCoeff() > settings_.min_joint_step)) {
+        ++st.approach_joint_limit;  // every useful joint is at a limit
+        break;
+      }
+      Q next = q + dq;
+      if (!core.in_bounds(next)) {  // cannot happen after limited_step; kept as a guard
+        ++st.approach_joint_limit;
+        break;
+      }
+      if (!clock.is_valid_motion(q, next)) {
+        // Touching (or hitting the scene): get within 1/2^k of a step of the contact, then close.
+        ++st.approach_collision;
+        stopped = true;
+        double fraction = 0.5;
+        bool found = false;
+        for (std::size_t k = 0; k < settings_.contact_refinements && !found; ++k, fraction *= 0.5) {
+          next = q + fraction * dq;
+          found = clock.is_valid_motion(q, next);
+        }
+        if (!found) break;
+      }
       node = tree.add(next, node);
       bin_node(tree, node, st);
       q = next;
+      if (step + 1 == settings_.max_approach_steps && !stopped) ++st.approach_budget;
     }
     // Close the hand where the approach stopped.
     const auto t0 = std::chrono::steady_clock::now();
@@ -347,6 +415,10 @@ class GraspRrt {
     st.seconds_closing +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++st.grasps_closed;
+    ++st.contact_histogram[std::min<std::size_t>(closed.contacts, 5)];
+    st.best_epsilon = std::max(st.best_epsilon, closed.epsilon);
+    if (closed.contacts >= settings_.min_contacts && closed.force_closure)
+      ++st.grasps_force_closure;
     if (closed.contacts < settings_.min_contacts || !closed.force_closure ||
         closed.epsilon < settings_.min_epsilon) {
       ++st.grasps_low_quality;
@@ -359,6 +431,7 @@ class GraspRrt {
     result.path = tree.path_from_root(node);
     result.grasp_fingers = closed.joints;
     result.contacts = closed.contacts;
+    result.contact_points = closed.contact;
     result.epsilon = closed.epsilon;
     result.world_T_hand = world_T_hand;
     for (std::size_t k = 1; k <= settings_.closing_steps; ++k) {
@@ -369,6 +442,43 @@ class GraspRrt {
       result.closing.push_back(std::move(fingers));
     }
     return true;
+  }
+
+  /// The damped-least-squares joint step for `twist`, kept inside the joint limits: a joint the
+  /// step would push past a limit is moved exactly to it and taken out of the solve, and the
+  /// others are re-solved for the rest of the twist (joint clamping; the plain pseudo-inverse
+  /// step leaves the limits of SpaceJustin's narrow wrist within a few steps and ended most
+  /// approaches there).
+  Q limited_step(const Q& q, const Eigen::Matrix<double, 6, Eigen::Dynamic>& jac,
+                 const Eigen::Matrix<double, 6, 1>& twist) const {
+    const Q lo = arm_.lower_limits(), hi = arm_.upper_limits();
+    Q fixed = Q::Zero();
+    std::array<bool, static_cast<std::size_t>(Q::RowsAtCompileTime)> locked{};
+    Q dq = Q::Zero();
+    for (Eigen::Index round = 0; round <= q.size(); ++round) {
+      Eigen::Matrix<double, 6, Eigen::Dynamic> free = jac;
+      for (Eigen::Index j = 0; j < q.size(); ++j)
+        if (locked[static_cast<std::size_t>(j)]) free.col(j).setZero();
+      const Eigen::Matrix<double, 6, 1> rest = twist - jac * fixed;
+      const Eigen::Matrix<double, 6, 6> jjt =
+          free * free.transpose() + settings_.damping * Eigen::Matrix<double, 6, 6>::Identity();
+      dq = fixed + free.transpose() * jjt.ldlt().solve(rest);
+      bool clamped = false;
+      for (Eigen::Index j = 0; j < q.size(); ++j) {
+        const std::size_t u = static_cast<std::size_t>(j);
+        if (locked[u]) continue;
+        const double target = q(j) + dq(j);
+        if (target > hi(j) || target < lo(j)) {
+          locked[u] = true;
+          fixed(j) = std::clamp(target, lo(j), hi(j)) - q(j);
+          clamped = true;
+        }
+      }
+      if (!clamped) break;
+    }
+    for (Eigen::Index j = 0; j < q.size(); ++j)
+      dq(j) = std::clamp(q(j) + dq(j), lo(j), hi(j)) - q(j);
+    return dq;
   }
 
   Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_at(const Q& q, Eigen::Isometry3d& pose) const {
@@ -395,6 +505,8 @@ class GraspRrt {
   std::vector<std::vector<std::size_t>> members_;
   std::vector<std::size_t> uses_;
   std::vector<Eigen::Vector3d> world_points_;
+  std::vector<Eigen::Vector3d> world_normals_;
+  double object_size_ = 0.0;
   Eigen::Vector3d gcp_hand_;
 };
 
