@@ -405,6 +405,58 @@ TEST(SpaceJustinChecker, ObstaclePaddingRaisesTheSlabByThePadding) {
   EXPECT_THROW(SpaceJustinChecker(robot, scene, settings), igmp::InvalidArgumentError);
 }
 
+// Hand margin: the hand sees the obstacles grown by hand_obstacle_padding, the arm sees them as
+// they are, and grasp queries are unchanged. Oracles: the exact checker for the whole robot, and a
+// checker with every obstacle grown by the same amount for the hand alone (the bisection test
+// above pins that one to the geometry). 3000 uniform arm configurations in the cupboard.
+TEST(SpaceJustinChecker, HandObstacleMarginAppliesToTheHandOnly) {
+  const auto robot = igmp::spacejustin::make_robot();
+  const auto scene =
+      igmp::spacejustin::make_scene(SceneCell{SceneKind::kCupboard, false, ObjectKind::kSodaCan});
+  constexpr double kMargin = 0.03;  // large, so that it decides many of the random cases
+  SpaceJustinChecker exact(robot, scene);
+  SpaceJustinChecker::Settings margin_settings;
+  margin_settings.hand_obstacle_padding = kMargin;
+  SpaceJustinChecker margin(robot, scene, margin_settings);
+  SpaceJustinChecker::Settings grown_settings;
+  grown_settings.obstacle_padding = kMargin;
+  SpaceJustinChecker grown(robot, scene, grown_settings);
+  const FingerSet open = igmp::spacejustin::open_fingers(robot.hand);
+  igmp::Rng rng(41);
+  int hand_decided = 0, arm_spared = 0, valid = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Q q =
+        igmp::uniform_in_box(rng, robot.right_arm.lower_limits(), robot.right_arm.upper_limits());
+    const bool exact_valid = exact.is_valid(q);
+    const bool hand_clear =
+        !grown.hand_collides_with_environment(robot.right_arm.tool_pose(q), open);
+    const bool margin_valid = margin.is_valid(q);
+    ASSERT_EQ(margin_valid, exact_valid && hand_clear) << "configuration " << i;
+    ASSERT_EQ(margin.is_valid_grasp(q, open), exact.is_valid_grasp(q, open))
+        << "configuration " << i;
+    valid += margin_valid;
+    if (exact_valid && !margin_valid) {
+      ++hand_decided;
+      bool named = false;
+      for (const auto& [a, b] : margin.contacts(q))
+        named = named || b.find("(hand margin)") != std::string::npos;
+      EXPECT_TRUE(named) << "configuration " << i << ": contacts() does not list the margin";
+    }
+    if (margin_valid && !grown.is_valid(q)) ++arm_spared;
+  }
+  EXPECT_GT(valid, 100);
+  EXPECT_GT(hand_decided, 10);  // the margin bites
+  EXPECT_GT(arm_spared, 10);    // arm links near an obstacle are not affected by it
+  SpaceJustinChecker::Settings bad;
+  bad.hand_obstacle_padding = -0.001;
+  try {
+    SpaceJustinChecker rejected(robot, scene, bad);
+    ADD_FAILURE() << "a negative hand margin was accepted";
+  } catch (const igmp::InvalidArgumentError& e) {
+    EXPECT_EQ(e.argument(), "settings.hand_obstacle_padding");
+  }
+}
+
 // Fingertips may touch the object in a grasp, the palm may not.
 TEST(SpaceJustinChecker, HandObjectQueries) {
   const auto robot = igmp::spacejustin::make_robot();

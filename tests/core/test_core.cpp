@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "igmp/core/error.hpp"
@@ -80,6 +81,17 @@ TEST(Validation, NamesTheArgument) {
   EXPECT_NO_THROW(igmp::require_valid_pose(
       Eigen::Isometry3d(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY())), "p"));
   EXPECT_THROW(igmp::require_positive(0.0, "voxel_size"), igmp::InvalidArgumentError);
+  // >= 0: zero passes; a negative value or NaN throws, naming the argument and the value.
+  EXPECT_NO_THROW(igmp::require_non_negative(0.0, "padding"));
+  EXPECT_NO_THROW(igmp::require_non_negative(1e-300, "padding"));
+  EXPECT_THROW(igmp::require_non_negative(std::nan(""), "padding"), igmp::InvalidArgumentError);
+  try {
+    igmp::require_non_negative(-0.25, "settings.clearance");
+    ADD_FAILURE() << "no exception for -0.25";
+  } catch (const igmp::InvalidArgumentError& e) {
+    EXPECT_EQ(e.argument(), "settings.clearance");
+    EXPECT_NE(std::string(e.what()).find("must be >= 0, got -0.25"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(igmp::require_size(Eigen::VectorXd(3), 7, "start"), igmp::InvalidArgumentError);
 }
 

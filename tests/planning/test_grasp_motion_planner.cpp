@@ -72,6 +72,7 @@ std::string verify_result(sj::PlanningProblem& problem, const sj::PlanningProble
   collision.motion_resolution /= 4.0;
   collision.object_padding = 0.0;  // the exact geometry, not the planner's safety margins
   collision.obstacle_padding = 0.0;
+  collision.hand_obstacle_padding = 0.0;
   igmp::fcl_backend::SpaceJustinChecker fine(robot, problem.scene(), collision);
   for (std::size_t i = 0; i < result.approach_begin; ++i) {
     for (std::size_t f = 0; f < open.size(); ++f)

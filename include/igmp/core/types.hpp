@@ -81,4 +81,11 @@ inline void require_positive(double value, const std::string& argument) {
     throw InvalidArgumentError(argument, "must be > 0, got " + std::to_string(value));
 }
 
+/// Throws unless `value` >= 0 (and finite).
+inline void require_non_negative(double value, const std::string& argument) {
+  require_finite(value, argument);
+  if (!(value >= 0.0))
+    throw InvalidArgumentError(argument, "must be >= 0, got " + std::to_string(value));
+}
+
 }  // namespace igmp

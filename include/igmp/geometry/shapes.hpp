@@ -120,10 +120,7 @@ inline void validate_shape(const Shape& shape, const std::string& argument) {
           require_positive(g.half_length, argument + ".half_length");
         } else if constexpr (std::is_same_v<G, Capsule>) {
           require_positive(g.radius, argument + ".radius");
-          require_finite(g.half_length, argument + ".half_length");
-          if (g.half_length < 0.0)
-            throw InvalidArgumentError(argument + ".half_length",
-                                       "must be >= 0, got " + std::to_string(g.half_length));
+          require_non_negative(g.half_length, argument + ".half_length");
         } else if constexpr (std::is_same_v<G, Sphere>) {
           require_positive(g.radius, argument + ".radius");
         } else {
@@ -209,9 +206,7 @@ inline Shape tessellated(const Shape& shape, const TessellationSettings& setting
 /// sphere radii grow by it (exact). Pose and name are kept. Throws InvalidArgumentError for a
 /// negative or non-finite padding, and for a triangle mesh (pad the primitive, then tessellate).
 inline Shape padded(const Shape& shape, double padding) {
-  require_finite(padding, "padding");
-  if (padding < 0.0)
-    throw InvalidArgumentError("padding", "must be >= 0, got " + std::to_string(padding));
+  require_non_negative(padding, "padding");
   Shape out = shape;
   std::visit(
       [&](auto& g) {

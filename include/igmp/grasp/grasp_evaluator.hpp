@@ -300,10 +300,7 @@ class GraspEvaluator {
     require_positive(s.qs, "settings.qs");
     if (s.qs > 1.0)
       throw InvalidArgumentError("settings.qs", "must be <= 1, got " + std::to_string(s.qs));
-    require_finite(s.min_icr_quality, "settings.min_icr_quality");
-    if (s.min_icr_quality < 0.0)
-      throw InvalidArgumentError("settings.min_icr_quality",
-                                 "must be >= 0, got " + std::to_string(s.min_icr_quality));
+    require_non_negative(s.min_icr_quality, "settings.min_icr_quality");
     if (s.min_fingers < 1)
       throw InvalidArgumentError("settings.min_fingers", "must be >= 1, got 0");
     if (s.max_fingers < s.min_fingers)
@@ -314,10 +311,7 @@ class GraspEvaluator {
       throw InvalidArgumentError("settings.prototype_budget", "must be >= 1, got 0");
     if (s.collision_budget < 1)
       throw InvalidArgumentError("settings.collision_budget", "must be >= 1, got 0");
-    require_finite(s.object_clearance, "settings.object_clearance");
-    if (s.object_clearance < 0.0)
-      throw InvalidArgumentError("settings.object_clearance",
-                                 "must be >= 0, got " + std::to_string(s.object_clearance));
+    require_non_negative(s.object_clearance, "settings.object_clearance");
     return s;
   }
 

@@ -99,16 +99,10 @@ class HandCollisionModel {
   explicit HandCollisionModel(const H& hand, const HandCollisionSettings& settings = {})
       : hand_(&hand), settings_(settings) {
     for (std::size_t k = 0; k < 3; ++k) {
-      const std::string name = "settings.link_radii[" + std::to_string(k) + "]";
-      require_finite(settings.link_radii[k], name);
-      if (settings.link_radii[k] < 0.0)
-        throw InvalidArgumentError(name,
-                                   "must be >= 0, got " + std::to_string(settings.link_radii[k]));
+      require_non_negative(settings.link_radii[k],
+                           "settings.link_radii[" + std::to_string(k) + "]");
     }
-    require_finite(settings.clearance, "settings.clearance");
-    if (settings.clearance < 0.0)
-      throw InvalidArgumentError("settings.clearance",
-                                 "must be >= 0, got " + std::to_string(settings.clearance));
+    require_non_negative(settings.clearance, "settings.clearance");
     if constexpr (HandWithFingertipRadius<H>) {
       tip_radius_ = static_cast<double>(hand.fingertip_radius());
       require_positive(tip_radius_, "hand.fingertip_radius()");

@@ -101,10 +101,7 @@ class RrtConnect {
         throw InvalidArgumentError("upper", "entry " + std::to_string(i) + " (" +
                                                 std::to_string(upper(i)) + ") is below lower (" +
                                                 std::to_string(lower(i)) + ")");
-    require_finite(settings.range, "settings.range");
-    if (settings.range < 0.0)
-      throw InvalidArgumentError("settings.range",
-                                 "must be >= 0, got " + std::to_string(settings.range));
+    require_non_negative(settings.range, "settings.range");
     range_ = settings.range > 0.0 ? settings.range : 0.2 * (upper - lower).norm();
     if (!(range_ > 0.0))
       throw InvalidArgumentError("settings.range", "is 0 and the bounds have zero extent");

@@ -66,10 +66,7 @@ struct HollowBoxSettings {
     require_finite(object_box.max(), "region.object_box.max");
     if (!(object_box.min().array() <= object_box.max().array()).all())
       throw InvalidArgumentError("region.object_box", "min is above max");
-    require_finite(inner_margin, "region.inner_margin");
-    if (inner_margin < 0.0)
-      throw InvalidArgumentError("region.inner_margin",
-                                 "must be >= 0, got " + std::to_string(inner_margin));
+    require_non_negative(inner_margin, "region.inner_margin");
     require_finite(outer_margin, "region.outer_margin");
     if (!(outer_margin > inner_margin))
       throw InvalidArgumentError("region.outer_margin",

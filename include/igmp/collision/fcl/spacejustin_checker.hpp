@@ -70,6 +70,16 @@ struct SpaceJustinCheckerSettings {
   /// Safety margin (m) around the static obstacles (table, cupboard, obstacle objects) in every
   /// query: they are grown by this much (padded()) before tessellation. 0: exact obstacles.
   double obstacle_padding = 0.0;
+  /// Safety margin (m) between the hand (palm, phalanges, fingertips) and the static obstacles in
+  /// the open-hand queries: is_valid, is_valid_motion and hand_collides_with_environment test
+  /// the hand against the obstacles grown by this much, on top of obstacle_padding; the arm links
+  /// and is_valid_grasp see them as they are. The hand is the part farthest from the shoulder,
+  /// so it moves most between two interpolated states, and it passes closest to the walls when
+  /// it reaches into a cupboard: without a margin there, paths that cut a wall's corner between
+  /// two samples were the planner's most common failure of the 4x-finer re-check. Obstacle
+  /// padding on every link, the blunter fix, also closes the gaps the forearm needs.
+  /// 0: no extra margin.
+  double hand_obstacle_padding = 0.0;
   /// Tessellation used for GeometryDetail::kDetailed.
   TessellationSettings tessellation = {};
 };
@@ -100,14 +110,9 @@ class SpaceJustinChecker {
                      Settings settings = {})
       : robot_(robot), settings_(settings) {
     require_positive(settings.motion_resolution, "settings.motion_resolution");
-    require_finite(settings.obstacle_padding, "settings.obstacle_padding");
-    if (settings.obstacle_padding < 0.0)
-      throw InvalidArgumentError("settings.obstacle_padding",
-                                 "must be >= 0, got " + std::to_string(settings.obstacle_padding));
-    require_finite(settings.object_padding, "settings.object_padding");
-    if (settings.object_padding < 0.0)
-      throw InvalidArgumentError("settings.object_padding",
-                                 "must be >= 0, got " + std::to_string(settings.object_padding));
+    require_non_negative(settings.obstacle_padding, "settings.obstacle_padding");
+    require_non_negative(settings.object_padding, "settings.object_padding");
+    require_non_negative(settings.hand_obstacle_padding, "settings.hand_obstacle_padding");
     require_valid_pose(scene.world_T_object, "scene.world_T_object");
     validate_shape(scene.object_shape, "scene.object_shape");
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
@@ -195,7 +200,8 @@ class SpaceJustinChecker {
   }
 
   /// Whether the hand at world_T_hand with `fingers` touches the static world (obstacles and the
-  /// static robot bodies), the arm ignored. A cheap filter before IK.
+  /// static robot bodies), the arm ignored, as is_valid sees it (with hand_obstacle_padding). A
+  /// cheap filter before IK.
   [[nodiscard]] bool hand_collides_with_environment(const Eigen::Isometry3d& world_T_hand,
                                                     const FingerSet& fingers) {
     const Timer timer(statistics_);
@@ -204,7 +210,7 @@ class SpaceJustinChecker {
     ++statistics_.hand_checks;
     place_hand(world_T_hand, fingers);
     for (const std::size_t o : hand_objects_)
-      if (touches_static(o)) return true;
+      if (touches_static(o, ObjectContact::kForbidden)) return true;
     return false;
   }
 
@@ -221,7 +227,9 @@ class SpaceJustinChecker {
 
   /// Every colliding pair at q (no early exit; for diagnostics and tests): names "body/shape",
   /// "obstacle/<name>" or "object". Limits are not considered. With object_padding > 0 the grown
-  /// object is listed too (as "object"), so a pair within the margin shows up as is_valid sees it.
+  /// object is listed too (as "object"), and with hand_obstacle_padding > 0 the grown obstacles
+  /// against the hand (as "obstacle/<name> (hand margin)"), so a pair within a margin shows up as
+  /// is_valid sees it.
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> contacts(const Configuration& q) {
     require_finite(q, "q");
     place_arm(q);
@@ -230,12 +238,14 @@ class SpaceJustinChecker {
     auto name = [&](std::size_t o) {
       const Info& info = infos_[o];
       if (info.body == kObstacle) return "obstacle/" + info.name;
+      if (info.body == kHandMarginObstacle) return "obstacle/" + info.name + " (hand margin)";
       if (info.body == kObject) return std::string("object");
       return model_.body(static_cast<std::size_t>(info.body)).name + "/" + info.name;
     };
     for (const std::size_t a : moving_objects_) {
       for (std::size_t b = 0; b < objects_.size(); ++b) {
         if (a == b || (is_moving(b) && b < a)) continue;
+        if (infos_[b].body == kHandMarginObstacle && !is_hand_object_[a]) continue;
         const Info& ia = infos_[a];
         const Info& ib = infos_[b];
         if (ib.body >= 0 &&
@@ -258,8 +268,10 @@ class SpaceJustinChecker {
  private:
   static constexpr int kObstacle = -1;
   static constexpr int kObject = -2;
+  static constexpr int kHandMarginObstacle = -3;  // an obstacle grown by hand_obstacle_padding
 
-  /// Per FCL object: owner body (or kObstacle / kObject), its pose in the owner frame, name.
+  /// Per FCL object: owner body (or kObstacle / kObject / kHandMarginObstacle), its pose in the
+  /// owner frame, name.
   struct Info {
     int body = kObstacle;
     Eigen::Isometry3d frame_T_shape = Eigen::Isometry3d::Identity();
@@ -345,6 +357,11 @@ class SpaceJustinChecker {
           settings_.obstacle_padding > 0.0 ? padded(exact, settings_.obstacle_padding) : exact;
       add_object(detailed ? tessellated(obstacle, settings_.tessellation) : obstacle, kObstacle,
                  Eigen::Isometry3d::Identity());
+      if (settings_.hand_obstacle_padding > 0.0) {
+        const Shape grown = padded(obstacle, settings_.hand_obstacle_padding);
+        add_object(detailed ? tessellated(grown, settings_.tessellation) : grown,
+                   kHandMarginObstacle, Eigen::Isometry3d::Identity());
+      }
     }
     const Shape object_shape =
         detailed ? tessellated(scene.object_shape, settings_.tessellation) : scene.object_shape;
@@ -360,12 +377,17 @@ class SpaceJustinChecker {
     // userData pointers are taken only now: infos_ no longer grows.
     for (std::size_t o = 0; o < objects_.size(); ++o) objects_[o]->setUserData(&infos_[o]);
 
-    // Static world in one tree; moving objects ordered hand first (most contacts happen there
-    // while approaching an object), then the arm from the wrist back to the shoulder.
-    std::vector<::fcl::CollisionObjectd*> statics;
+    // Static world in one tree (and, with a hand margin, a second one with the grown obstacles
+    // for the hand); moving objects ordered hand first (most contacts happen there while
+    // approaching an object), then the arm from the wrist back to the shoulder.
+    std::vector<::fcl::CollisionObjectd*> statics, hand_statics;
     for (std::size_t o = 0; o < objects_.size(); ++o) {
       const int body = infos_[o].body;
       if (body == kObject) continue;
+      if (body == kHandMarginObstacle) {
+        hand_statics.push_back(objects_[o].get());
+        continue;
+      }
       if (body >= 0 && model_.body(static_cast<std::size_t>(body)).moving()) {
         const auto& frame = model_.body(static_cast<std::size_t>(body)).frame;
         const bool on_hand = frame.chain == BodyChain::kRightFinger ||
@@ -376,8 +398,12 @@ class SpaceJustinChecker {
           finger_link_of_.push_back({o, frame.index, frame.segment});
       } else {
         statics.push_back(objects_[o].get());
+        if (body != kObstacle || settings_.hand_obstacle_padding <= 0.0)
+          hand_statics.push_back(objects_[o].get());
       }
     }
+    is_hand_object_.assign(objects_.size(), 0);
+    for (const std::size_t o : hand_objects_) is_hand_object_[o] = 1;
     std::sort(arm_objects_.begin(), arm_objects_.end(),
               [&](std::size_t a, std::size_t b) { return arm_link(a) > arm_link(b); });
     moving_objects_ = hand_objects_;
@@ -385,6 +411,11 @@ class SpaceJustinChecker {
     static_tree_ = std::make_unique<::fcl::DynamicAABBTreeCollisionManagerd>();
     static_tree_->registerObjects(statics);
     static_tree_->setup();
+    if (settings_.hand_obstacle_padding > 0.0) {
+      hand_static_tree_ = std::make_unique<::fcl::DynamicAABBTreeCollisionManagerd>();
+      hand_static_tree_->registerObjects(hand_statics);
+      hand_static_tree_->setup();
+    }
 
     // Moving self pairs outside the allowed matrix: inside the hand (cached per finger setting)
     // and involving the arm (checked per state).
@@ -453,9 +484,14 @@ class SpaceJustinChecker {
     return query_.result.isCollision();
   }
 
-  [[nodiscard]] bool touches_static(std::size_t o) {
+  /// Object o against the static world; a hand object in an open-hand query (kForbidden) sees
+  /// the obstacles grown by hand_obstacle_padding.
+  [[nodiscard]] bool touches_static(std::size_t o, ObjectContact contact) {
     query_.collided = false;
-    static_tree_->collide(objects_[o].get(), &query_, &broad_phase_callback);
+    const bool margin =
+        hand_static_tree_ && is_hand_object_[o] && contact == ObjectContact::kForbidden;
+    (margin ? hand_static_tree_ : static_tree_)
+        ->collide(objects_[o].get(), &query_, &broad_phase_callback);
     return query_.collided;
   }
 
@@ -486,7 +522,7 @@ class SpaceJustinChecker {
     place_arm(q);
     place_hand(world_T_hand_, f);
     for (const std::size_t o : moving_objects_)
-      if (touches_static(o)) return false;
+      if (touches_static(o, contact)) return false;
     for (const std::size_t o : moving_objects_)
       if (touches_object(o, contact)) return false;
     return !pairs_collide(arm_pairs_);
@@ -518,7 +554,9 @@ class SpaceJustinChecker {
   std::vector<std::pair<std::size_t, std::size_t>> hand_pairs_;
   std::vector<std::pair<std::size_t, std::size_t>> arm_pairs_;
   std::vector<std::uint8_t> may_touch_object_;
+  std::vector<std::uint8_t> is_hand_object_;
   std::unique_ptr<::fcl::DynamicAABBTreeCollisionManagerd> static_tree_;
+  std::unique_ptr<::fcl::DynamicAABBTreeCollisionManagerd> hand_static_tree_;  // hand margin
   bool hand_self_collision_ = false;
   BroadPhaseQuery query_{this, {}, {}, false};
   Statistics statistics_;
