@@ -10,6 +10,7 @@
 #include "grasp_rrt.hpp"
 #include "igmp/geometry/pointshell_generators.hpp"
 #include "igmp/grasp/quality.hpp"
+#include "igmp/models/spacejustin/ik.hpp"
 #include "igmp/models/spacejustin/robot.hpp"
 #include "igmp/planning/rrt_connect.hpp"
 #include "ompl_bridge.hpp"
@@ -199,6 +200,177 @@ TEST_F(ClosingTest, ContactsLieOnTheFingerSurfaceAndFarObjectsAreNotTouched) {
     EXPECT_NEAR(none.joints[i](1), hand.finger_upper_limits(i)(1), 1e-12);
 }
 
+/// Brute force: the smallest gap between finger i's capsules (at `joints`) and pointshell point
+/// `p` given in the hand frame.
+double finger_point_gap(const HandCollisionModel<spacejustin::Hand>& model, std::size_t i,
+                        const spacejustin::Hand::FingerJoints& joints, const Eigen::Vector3d& p) {
+  const FingerShape s = model.finger_shape(i, joints);
+  double gap = 1e9;
+  for (std::size_t c = 0; c < s.count; ++c) {
+    const Eigen::Vector3d ab = s.capsules[c].b - s.capsules[c].a;
+    const double t = ab.squaredNorm() > 0
+                         ? std::clamp((p - s.capsules[c].a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                         : 0.0;
+    gap = std::min(gap, (p - (s.capsules[c].a + t * ab)).norm() - s.capsules[c].radius);
+  }
+  return gap;
+}
+
+/// Checks a closed hand against independent oracles: every listed contact is within the contact
+/// distance of its finger (brute force), fingers without one close fully or stop only because
+/// they touch, and the epsilon of the listed contacts (evaluate_grasp, Simox model) is the one
+/// reported. Returns the independent epsilon (0 without force closure).
+double verify_closed_hand(const spacejustin::Hand& hand, const Pointshell& shell,
+                          const Eigen::Isometry3d& hand_T_object,
+                          const std::vector<spacejustin::Hand::FingerJoints>& joints,
+                          const std::vector<std::uint32_t>& contact, double reported_epsilon) {
+  HandCollisionModel<spacejustin::Hand> model(hand);
+  using Closed = baselines::ClosedHand<spacejustin::Hand::FingerJoints>;
+  std::vector<std::uint32_t> contacts;
+  EXPECT_EQ(contact.size(), 5u);
+  for (std::size_t i = 0; i < contact.size(); ++i) {
+    if (contact[i] == Closed::kNoContact) continue;
+    contacts.push_back(contact[i]);
+    EXPECT_LE(finger_point_gap(model, i, joints[i], hand_T_object * shell.point(contact[i])),
+              baselines::FingerClosingSettings{}.contact_distance + 1e-12)
+        << "finger " << i;
+  }
+  if (contacts.size() < 2) return 0.0;
+  const GraspQuality q = evaluate_grasp(shell, contacts, {0.35, 8, false});
+  EXPECT_NEAR(q.epsilon, reported_epsilon, 1e-12);
+  return q.force_closure ? q.epsilon : 0.0;
+}
+
+TEST(ClampedDlsStep, EqualsThePlainStepInsideTheLimitsAndClampsExactlyAtThem) {
+  using Q = Eigen::Matrix<double, 7, 1>;
+  Rng rng(7);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jac(6, 7);
+  for (Eigen::Index r = 0; r < 6; ++r)
+    for (Eigen::Index c = 0; c < 7; ++c) jac(r, c) = uniform(rng, -1.0, 1.0);
+  Eigen::Matrix<double, 6, 1> twist;
+  for (Eigen::Index r = 0; r < 6; ++r) twist(r) = uniform(rng, -0.01, 0.01);
+  const double damping = 1e-3;
+  auto dls = [&](const Eigen::Matrix<double, 6, Eigen::Dynamic>& j,
+                 const Eigen::Matrix<double, 6, 1>& t) {
+    const Eigen::Matrix<double, 6, 6> m =
+        j * j.transpose() + damping * Eigen::Matrix<double, 6, 6>::Identity();
+    return Eigen::VectorXd(j.transpose() * m.inverse() * t);
+  };
+  const Eigen::VectorXd plain = dls(jac, twist);
+  const Q q = Q::Zero(), wide = Q::Constant(10.0);
+  const Q free = baselines::detail::clamped_dls_step<Q>(jac, twist, q, -wide, wide, damping);
+  EXPECT_LT((free - plain).norm(), 1e-12);
+
+  // Put the joint that moves most at half its step from its limit: it must end exactly on the
+  // limit and the others must solve the rest of the twist without it (hand-built reduced solve).
+  Eigen::Index k = 0;
+  plain.cwiseAbs().maxCoeff(&k);
+  Q lower = -wide, upper = wide;
+  if (plain(k) > 0)
+    upper(k) = 0.5 * plain(k);
+  else
+    lower(k) = 0.5 * plain(k);
+  const Q clamped = baselines::detail::clamped_dls_step<Q>(jac, twist, q, lower, upper, damping);
+  EXPECT_NEAR(clamped(k), 0.5 * plain(k), 1e-15);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> reduced = jac;
+  reduced.col(k).setZero();
+  const Eigen::VectorXd rest = dls(reduced, twist - jac.col(k) * (0.5 * plain(k)));
+  for (Eigen::Index j = 0; j < 7; ++j) {
+    if (j == k) continue;
+    EXPECT_NEAR(clamped(j), rest(j), 1e-12) << "joint " << j;
+  }
+  EXPECT_TRUE((clamped.array() <= upper.array()).all() && (clamped.array() >= lower.array()).all());
+  // The clamped step tracks the twist better than cutting the plain step at the limit.
+  Q cut = plain;
+  cut(k) = 0.5 * plain(k);
+  EXPECT_LT((jac * clamped - twist).norm(), (jac * cut - twist).norm());
+}
+
+/// The toy table scene of the Grasp-RRT tests.
+struct ToyTable {
+  spacejustin::Robot robot = spacejustin::make_robot();
+  Eigen::Vector3d object{0.55, -0.25, 0.861};
+  baselines::test::ToyChecker checker{robot.right_arm, robot.hand, object, 0.033, 0.061, 0.80};
+  baselines::test::ToyChecker fine{robot.right_arm, robot.hand, object, 0.033, 0.061, 0.80, 0.0025};
+  Pointshell shell = make_cylinder_pointshell(0.033, 0.122);
+  Eigen::Isometry3d world_T_object = Eigen::Isometry3d::Identity();
+  std::vector<spacejustin::Hand::FingerJoints> open;
+  ToyTable() {
+    world_T_object.translation() = object;
+    for (std::size_t i = 0; i < 5; ++i) open.push_back(robot.hand.open_joints(i));
+  }
+};
+
+TEST(GraspRrt, ApproachFromNearTheCanEndsTouchingItAndClosesAroundIt) {
+  ToyTable t;
+  using Planner =
+      baselines::GraspRrt<spacejustin::Arm, spacejustin::Hand, baselines::test::ToyChecker>;
+  Planner planner(t.robot.right_arm, t.robot.hand, t.checker, t.shell, t.world_T_object);
+  const Eigen::Vector3d gcp = planner.gcp_in_hand();
+  // The hand level with the can, fingers wrapping around its axis (palm y along the world z),
+  // the approach axis horizontal; its GCP 8 cm short of the can axis. Several headings and both
+  // palm-y signs are tried; the first that the IK reaches collision-free is used.
+  spacejustin::ArmIk ik(t.robot.right_arm);
+  Rng rng(3);
+  std::optional<spacejustin::Arm::Configuration> start;
+  Eigen::Vector3d heading = Eigen::Vector3d::Zero();
+  for (double angle_deg : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0}) {
+    for (double up : {1.0, -1.0}) {
+      const double a = angle_deg * std::numbers::pi / 180.0;
+      const Eigen::Vector3d z(std::cos(a), std::sin(a), 0.0);    // approach axis z_H
+      const Eigen::Vector3d y = -up * Eigen::Vector3d::UnitZ();  // y_H = -y_P
+      Eigen::Isometry3d world_T_hand = Eigen::Isometry3d::Identity();
+      world_T_hand.linear().col(0) = y.cross(z);
+      world_T_hand.linear().col(1) = y;
+      world_T_hand.linear().col(2) = z;
+      world_T_hand.translation() = t.object - 0.08 * z - world_T_hand.linear() * gcp;
+      const auto q = ik.solve(world_T_hand, t.robot.right_arm.home(), rng);
+      if (q && t.checker.is_valid(*q)) {
+        start = q;
+        heading = z;
+        break;
+      }
+    }
+    if (start) break;
+  }
+  ASSERT_TRUE(start.has_value()) << "no collision-free pre-grasp found";
+  const auto out = planner.approach_and_close(*start, t.open, StopCondition::time_limit(30.0));
+  EXPECT_EQ(out.reason, baselines::ApproachStop::kTouched);
+  ASSERT_GE(out.path.size(), 2u);
+  EXPECT_EQ(out.path.front(), *start);
+  for (std::size_t i = 1; i < out.path.size(); ++i) {
+    EXPECT_TRUE(t.fine.is_valid_motion(out.path[i - 1], out.path[i])) << "edge " << i;
+    EXPECT_TRUE(t.robot.right_arm.within_limits(out.path[i]));
+  }
+  const Eigen::Isometry3d world_T_hand = t.robot.right_arm.tool_pose(out.path.back());
+  // The GCP went most of the 8 cm: it ends within the can's radius (plus a step) of its axis,
+  // i.e. the can sits between the fingers, not in front of them.
+  const Eigen::Vector3d g = world_T_hand * gcp - t.object;
+  EXPECT_LT(std::hypot(g.x(), g.y()), 0.033 + 0.01);
+  // It stopped because the hand touches: the open fingers are within one step of the can's
+  // surface points (brute force), and not inside it.
+  HandCollisionModel<spacejustin::Hand> model(t.robot.hand);
+  const Eigen::Isometry3d hand_T_object = world_T_hand.inverse() * t.world_T_object;
+  double gap = 1e9;
+  for (std::size_t p = 0; p < t.shell.size(); ++p)
+    for (std::size_t i = 0; i < 5; ++i)
+      gap = std::min(gap, finger_point_gap(model, i, t.open[i], hand_T_object * t.shell.point(p)));
+  EXPECT_LT(gap, 0.01);
+  EXPECT_GT(gap, -1e-3);
+  // The closed hand: the thumb and at least two opposing fingers touch, force closure with
+  // epsilon >= 0.01 by the independent evaluation, and the grasp state is valid.
+  using Closed = baselines::ClosedHand<spacejustin::Hand::FingerJoints>;
+  EXPECT_NE(out.closed.contact[spacejustin::Hand::kThumb], Closed::kNoContact);
+  EXPECT_GE(out.closed.contacts, 3u);
+  const double eps = verify_closed_hand(t.robot.hand, t.shell, hand_T_object, out.closed.joints,
+                                        out.closed.contact, out.closed.epsilon);
+  EXPECT_GE(eps, 0.01);
+  EXPECT_TRUE(out.accepted);
+  EXPECT_TRUE(t.checker.is_valid_grasp(out.path.back(), out.closed.joints));
+  EXPECT_EQ(out.statistics.approach_collision, 1u);
+  EXPECT_EQ(out.statistics.grasps_closed, 1u);
+}
+
 TEST(GraspRrt, FindsForceClosureGraspsOnTheToyTableWithValidPaths) {
   const auto robot = spacejustin::make_robot();
   const Eigen::Vector3d object(0.55, -0.25, 0.861);
@@ -226,6 +398,21 @@ TEST(GraspRrt, FindsForceClosureGraspsOnTheToyTableWithValidPaths) {
     EXPECT_GE(r.contacts, 3u);
     EXPECT_GE(r.epsilon, s.min_epsilon);
     EXPECT_TRUE(checker.is_valid_grasp(r.path.back(), r.grasp_fingers));
+    // Re-verify the grasp independently of the planner's closing search.
+    const Eigen::Isometry3d hand_T_object = r.world_T_hand.inverse() * world_T_object;
+    EXPECT_GE(verify_closed_hand(robot.hand, shell, hand_T_object, r.grasp_fingers,
+                                 r.contact_points, r.epsilon),
+              s.min_epsilon);
+    // Every grasp extension ended for one stated reason and was closed and counted once.
+    const auto& st = r.statistics;
+    EXPECT_EQ(
+        st.approach_passed + st.approach_joint_limit + st.approach_collision + st.approach_budget,
+        st.grasp_extensions);
+    std::uint64_t histogram = 0;
+    for (const auto h : st.contact_histogram) histogram += h;
+    EXPECT_EQ(histogram, st.grasps_closed);
+    EXPECT_EQ(st.grasps_closed, st.grasp_extensions);
+    EXPECT_EQ(st.grasps_low_quality + st.grasps_colliding + 1, st.grasps_closed);
     ASSERT_EQ(r.closing.size(), s.closing_steps);
     for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(r.closing.back()[i], r.grasp_fingers[i]);
     // The hand pose reported is the arm's FK at the last configuration.
