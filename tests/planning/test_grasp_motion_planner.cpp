@@ -26,29 +26,29 @@ constexpr int kSeeds = 20;
 #endif
 
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
-// measured with this test's checks at the commit that set them (5 mm object padding, PCA-RRT
-// drawing both main-axis rolls, 30000 iterations), minus one as a margin. Issue 5 asks for
-// >= 19 of 20 on every cell: all four tabletop cells meet it with PCA-RRT, three with CAP-RRT,
-// and CAP-RRT's obstacle-free cupboard can; the other cupboard cells fall short (few goal trees
-// connect through the cupboard's opening, and with obstacles its 2 cm gaps; 3 PCA-RRT paths in
-// the cupboard failed the 4x re-check, fingertips grazing the side wall). The counts are what
-// the planner does today, so a regression fails this test; cells measured at 0 would be reported
-// as skipped, not asserted.
+// measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
+// margin, PCA-RRT drawing both main-axis rolls, 100000 iterations), minus one as a margin. Issue
+// 5 asks for >= 19 of 20 on every cell: 14 of the 16 cell/variant pairs meet it. Short: CAP-RRT
+// on the cupboard bottle with obstacles (goal search: of ~14000 collision-free-IK hand poses per
+// run hardly one gives a valid grasp) and PCA-RRT on the cupboard can with obstacles (it finds
+// 100-250 goals per run, but half of the runs connect none of their trees). No solved run failed
+// the re-check at that commit. The counts are what the planner does today, so a regression fails
+// this test; cells measured at 0 would be reported as skipped, not asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
   static constexpr int kTable[8][2] = {{20, 20},  // tabletop-free-can
                                        {20, 20},  // tabletop-free-bottle
-                                       {18, 20},  // tabletop-obstacles-can
+                                       {20, 20},  // tabletop-obstacles-can
                                        {20, 20},  // tabletop-obstacles-bottle
-                                       {20, 17},  // cupboard-free-can
-                                       {17, 8},   // cupboard-free-bottle
-                                       {4, 2},    // cupboard-obstacles-can
-                                       {1, 17}};  // cupboard-obstacles-bottle
+                                       {20, 20},  // cupboard-free-can
+                                       {20, 20},  // cupboard-free-bottle
+                                       {20, 10},  // cupboard-obstacles-can
+                                       {5, 20}};  // cupboard-obstacles-bottle
   return kTable[cell][variant == sj::PlannerVariant::kCapRrt ? 0 : 1];
 }
-// A deterministic budget (no wall clock in tests): iterations of Alg. 1 (about 0.5-2 s of
-// planning per failed run on the 2-core CI machine).
-constexpr std::uint64_t kIterationBudget = 30000;
+// A deterministic budget (no wall clock in tests): iterations of Alg. 1 (about 2-8 s of planning
+// per failed run on the 2-core CI machine; the thesis allowed 100 s per query).
+constexpr std::uint64_t kIterationBudget = 100000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
 

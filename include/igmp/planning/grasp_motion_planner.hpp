@@ -102,12 +102,6 @@ struct GraspMotionPlannerSettings {
   /// narrow passage, worst in the cupboard); the retreat chain is the way out. 0 disables it.
   double retreat_distance = 0.15;
   std::size_t retreat_steps = 5;
-  /// Our addition to connectTrees (Alg. 1 line 21): when it is the goal tree's turn to extend,
-  /// the share of rounds that aim it at a random node of the start tree instead of a uniform
-  /// sample. The start tree holds collision-free space reachable from the start; aiming there
-  /// draws goal trees out of pockets (a cupboard) along the way the start tree came. 0: plain
-  /// RRT-Connect, as the thesis.
-  double goal_tree_bias = 0.0;
   /// Waypoints of the finger-closing motion appended at the goal (>= 1).
   std::size_t closing_steps = 10;
   /// Path shortcutting (random shortcuts + vertex reduction), section 4.2: "smoothed using
@@ -128,7 +122,6 @@ struct GraspMotionPlannerSettings {
     probability(explore_probability, "settings.explore_probability");
     probability(connect_probability, "settings.connect_probability");
     probability(main_axis_around_probability, "settings.main_axis_around_probability");
-    probability(goal_tree_bias, "settings.goal_tree_bias");
     require_positive(range, "settings.range");
     require_non_negative(min_icr_quality, "settings.min_icr_quality");
     require_finite(object_main_axis, "settings.object_main_axis");
@@ -470,12 +463,7 @@ class GraspMotionPlanner {
       extend_start_next = !extend_start_next;
       TreeType& grown = extend_start ? start_tree : goal_tree;
       TreeType& other = extend_start ? goal_tree : start_tree;
-      const double bias = planner.settings_.goal_tree_bias;
-      const bool aim_at_start_tree = !extend_start && bias > 0.0 && uniform01(rng) < bias;
-      const ExtendResult step =
-          core.extend(grown, aim_at_start_tree ? Configuration(start_tree.configuration(
-                                                     uniform_index(rng, start_tree.size())))
-                                               : core.sample_uniform(rng));
+      const ExtendResult step = core.extend(grown, core.sample_uniform(rng));
       if (step.status == ExtendStatus::kTrapped) return std::nullopt;
       const Configuration target = grown.configuration(step.node);
       const ExtendResult joined = core.connect(other, target);

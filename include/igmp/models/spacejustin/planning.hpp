@@ -176,14 +176,21 @@ class PlanningChecker {
 /// Settings of one SpaceJustin planning problem.
 struct ProblemSettings {
   PlannerVariant variant = PlannerVariant::kCapRrt;
-  /// Collision geometry (Table 6.6), motion resolution (0.01 rad) and a 5 mm safety margin around
-  /// the target object that keeps planned paths valid at finer resolutions (the planner tests
-  /// re-check them 4x finer against the exact geometry; without it ~2 % of the solved paths
-  /// failed there, fingertips grazing the object). The obstacles stay exact: a 5 mm obstacle
-  /// margin as well removed the last re-check failures but cost more successes than it saved
-  /// (CAP-RRT, seeds 1-20: 11 instead of 18 on the tabletop can with obstacles, 0 instead of 4 on
-  /// the cupboard can with obstacles, whose 2 cm gaps it halves).
-  fcl_backend::SpaceJustinChecker::Settings collision{.object_padding = 0.005};
+  /// Collision geometry (Table 6.6), motion resolution (0.01 rad) and two safety margins that keep
+  /// planned paths valid at finer resolutions (the planner tests re-check them 4x finer against
+  /// the exact geometry):
+  /// - 5 mm around the target object: without it ~2 % of the solved paths failed the re-check,
+  ///   open fingertips grazing the object;
+  /// - 2 mm between the hand and the obstacles (hand_obstacle_padding; the arm links see the
+  ///   obstacles exact): without it 7 of 160 solved cupboard runs failed the re-check, fingertips
+  ///   cutting a cupboard wall's corner. Measured over seeds 1-20 at 100000 iterations: with it
+  ///   CAP-RRT solved 20, 20, 20 of 20 on the free can, free bottle and obstacle can cupboard cells
+  ///   (without: 20, 19, 17) and PCA-RRT 20, 20 on the free cupboard cells (17, 17); 5 mm cost
+  ///   more than it saved (CAP-RRT 16 instead of 17, PCA-RRT 8 instead of 12 on the cupboard can
+  ///   with obstacles). Obstacle padding on every link (obstacle_padding) stays 0: 5 mm of it cost
+  ///   CAP-RRT 11 instead of 18 of 20 on the tabletop can with obstacles (30000 iterations).
+  fcl_backend::SpaceJustinChecker::Settings collision{.object_padding = 0.005,
+                                                      .hand_obstacle_padding = 0.002};
   PointshellSettings pointshell{};
   GraspEvaluatorSettings grasp{};
   PcaSamplerSettings pca{};
