@@ -42,6 +42,7 @@
 #include <limits>
 #include <numbers>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "finger_closing.hpp"
@@ -282,6 +283,14 @@ class GraspRrt {
     require_positive(settings.max_step_rotation, "settings.max_step_rotation");
     if (settings.closing_steps == 0)
       throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
+    auto non_negative = [](double value, const char* name) {
+      if (!(value >= 0.0) || !std::isfinite(value))
+        throw InvalidArgumentError(name, "must be finite and >= 0, got " + std::to_string(value));
+    };
+    non_negative(settings.heading_freeze_distance, "settings.heading_freeze_distance");
+    non_negative(settings.max_inside_travel_factor, "settings.max_inside_travel_factor");
+    non_negative(settings.min_joint_step, "settings.min_joint_step");
+    non_negative(settings.damping, "settings.damping");
     world_points_.reserve(shell.size());
     world_normals_.reserve(shell.size());
     for (std::size_t p = 0; p < shell.size(); ++p) {
@@ -471,9 +480,9 @@ class GraspRrt {
         heading = dx / distance;
         travel = std::min(travel, distance);
       } else {
-        if (heading.isZero())
-          heading =
-              inside ? Eigen::Vector3d(-world_normals_[closest]) : Eigen::Vector3d(dx / distance);
+        if (heading.isZero())  // started at or inside the surface: head inward
+          heading = inside || !(distance > 0.0) ? Eigen::Vector3d(-world_normals_[closest])
+                                                : Eigen::Vector3d(dx / distance);
         inside_travel += travel;
         if (inside_travel > settings_.max_inside_travel_factor * object_size_) {
           ++st.approach_passed;

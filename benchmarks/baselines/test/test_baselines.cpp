@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "finger_closing.hpp"
@@ -452,6 +453,12 @@ TEST(GraspRrt, InvalidStartAndBadInput) {
   EXPECT_THROW(
       (baselines::GraspRrt<spacejustin::Arm, spacejustin::Hand, baselines::test::ToyChecker>(
           robot.right_arm, robot.hand, checker, shell, world_T_object, bad)),
+      InvalidArgumentError);
+  baselines::GraspRrtSettings nan_travel;
+  nan_travel.max_inside_travel_factor = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(
+      (baselines::GraspRrt<spacejustin::Arm, spacejustin::Hand, baselines::test::ToyChecker>(
+          robot.right_arm, robot.hand, checker, shell, world_T_object, nan_travel)),
       InvalidArgumentError);
 }
 
