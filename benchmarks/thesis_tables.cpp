@@ -390,7 +390,8 @@ class Bench {
     const auto t0 = Clock::now();
     const spacejustin::Robot& robot = context_.robot();
     const spacejustin::Scene scene = spacejustin::make_scene(cell);
-    fcl_backend::SpaceJustinChecker::Settings cs;
+    // The same resolution and safety margins as the igmp planners' problems (one checker for all).
+    fcl_backend::SpaceJustinChecker::Settings cs = spacejustin::ProblemSettings{}.collision;
     cs.detail = detail;
     spacejustin::detail::PlanningChecker checker(robot, scene, cs);
     const Pointshell shell = spacejustin::make_object_pointshell(scene.object);

@@ -27,13 +27,14 @@ constexpr int kSeeds = 20;
 
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
-// margin, PCA-RRT drawing both main-axis rolls, 100000 iterations), minus one as a margin. Issue
-// 5 asks for >= 19 of 20 on every cell: 14 of the 16 cell/variant pairs meet it. Short: CAP-RRT
-// on the cupboard bottle with obstacles (goal search: of ~14000 collision-free-IK hand poses per
-// run hardly one gives a valid grasp) and PCA-RRT on the cupboard can with obstacles (it finds
-// 100-250 goals per run, but half of the runs connect none of their trees). No solved run failed
-// the re-check at that commit. The counts are what the planner does today, so a regression fails
-// this test; cells measured at 0 would be reported as skipped, not asserted.
+// margin, 0.25 m retreat chains, PCA-RRT drawing both main-axis rolls, 100000 iterations), minus
+// one as a margin. Issue 5 asks for >= 19 of 20 on every cell: 14 of the 16 cell/variant pairs
+// meet it. Short: CAP-RRT on the cupboard bottle with obstacles (goal search: of ~14000
+// collision-free-IK hand poses per run hardly one gives a valid grasp) and PCA-RRT on the
+// cupboard can with obstacles (it finds 100-300 goals per run, but a quarter of the runs connect
+// none of their trees). No solved run failed the re-check at that commit. The counts are what
+// the planner does today, so a regression fails this test; cells measured at 0 would be reported
+// as skipped, not asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
   static constexpr int kTable[8][2] = {{20, 20},  // tabletop-free-can
@@ -42,7 +43,7 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
                                        {20, 20},  // tabletop-obstacles-bottle
                                        {20, 20},  // cupboard-free-can
                                        {20, 20},  // cupboard-free-bottle
-                                       {20, 10},  // cupboard-obstacles-can
+                                       {20, 15},  // cupboard-obstacles-can
                                        {5, 20}};  // cupboard-obstacles-bottle
   return kTable[cell][variant == sj::PlannerVariant::kCapRrt ? 0 : 1];
 }

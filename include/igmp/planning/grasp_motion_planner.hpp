@@ -100,8 +100,11 @@ struct GraspMotionPlannerSettings {
   /// joint-space motion validated), and the steps join the goal tree as a chain. With the open
   /// hand a few centimetres from the object, most random RRT steps from the grasp collide (a
   /// narrow passage, worst in the cupboard); the retreat chain is the way out. 0 disables it.
-  double retreat_distance = 0.15;
-  std::size_t retreat_steps = 5;
+  /// 0.25 m in 8 steps of ~3 cm, measured on SpaceJustin (seeds 1-20, 100000 iterations):
+  /// PCA-RRT solved 15 of 20 on the cupboard can with obstacles, against 10 with 0.15 m in 5
+  /// steps and 14 with 0.35 m in 10; the other cells stayed at 20 of 20 but one.
+  double retreat_distance = 0.25;
+  std::size_t retreat_steps = 8;
   /// Waypoints of the finger-closing motion appended at the goal (>= 1).
   std::size_t closing_steps = 10;
   /// Path shortcutting (random shortcuts + vertex reduction), section 4.2: "smoothed using
