@@ -1,8 +1,16 @@
 #!/bin/sh
-# Reduced chapter-6 run (the full 50 x 100 s does not fit the session); see README_section.md.
-export IGMP_CACHE_DIR=/work/main/build/bench
-B=/tmp/bench/thesis_tables
-$B --runs 5 --time-limit 10 --tables main,phases,geometry --csv main.csv --markdown main.md > main.out 2> main.err
-echo main rc $? >> status.txt
-$B --runs 5 --time-limit 5 --tables core --csv core.csv --markdown core.md > core.out 2> core.err
-echo core rc $? >> status.txt
+# Reduced chapter-6 run (the full 50 x 100 s protocol does not fit a session on this machine);
+# see README.md, section Results. Usage: run_reduced.sh BUILD_DIR OUT_DIR
+# BUILD_DIR holds benchmarks/baselines/thesis_tables (Release or RelWithDebInfo); the capability
+# map is cached in $IGMP_CACHE_DIR, default BUILD_DIR (built on first use, not timed).
+set -u
+B=${1:?build dir}/benchmarks/baselines/thesis_tables
+OUT=${2:?output dir}
+mkdir -p "$OUT"
+export IGMP_CACHE_DIR=${IGMP_CACHE_DIR:-$1}
+"$B" --runs 10 --time-limit 10 --tables main,phases,geometry \
+    --csv "$OUT/chapter6_main.csv" --markdown "$OUT/chapter6_main.md" > "$OUT/main.out" 2> "$OUT/main.err"
+echo "main rc $?"
+"$B" --runs 10 --time-limit 5 --tables core \
+    --csv "$OUT/chapter6_core.csv" --markdown "$OUT/chapter6_core.md" > "$OUT/core.out" 2> "$OUT/core.err"
+echo "core rc $?"
