@@ -390,10 +390,11 @@ class Bench {
     const auto t0 = Clock::now();
     const spacejustin::Robot& robot = context_.robot();
     const spacejustin::Scene scene = spacejustin::make_scene(cell);
-    // The same resolution and safety margins as the igmp planners' problems (one checker for all).
-    fcl_backend::SpaceJustinChecker::Settings cs = spacejustin::ProblemSettings{}.collision;
-    cs.detail = detail;
-    spacejustin::detail::PlanningChecker checker(robot, scene, cs);
+    // The same collision settings (resolution, safety margins, detail) as the igmp planners'
+    // problems get from problem_settings(); each run builds its own checker.
+    spacejustin::detail::PlanningChecker checker(
+        robot, scene,
+        problem_settings(spacejustin::PlannerVariant::kCapRrt, detail, seed).collision);
     const Pointshell shell = spacejustin::make_object_pointshell(scene.object);
     baselines::GraspRrtSettings gs;
     gs.seed = seed;

@@ -18,8 +18,9 @@
 /// 3. moves by damped-pseudo-inverse Jacobian steps limited to `max_step_translation` (10 mm) and
 ///    `max_step_rotation` (10 deg), joints clamped at their limits, up to `max_approach_steps`
 ///    (300); every step is a motion-checked edge added to the tree; it stops when the hand
-///    touches: the first step that would collide is halved `contact_refinements` times to end
-///    within 1/8 step of the contact (it also stops when the joint limits block every motion,
+///    touches: of the first step that would collide it keeps the first free one of 1/2, 1/4 and
+///    1/8 of the step (`contact_refinements`), so it ends up to half a step short of the contact
+///    (it also stops when the joint limits block every motion,
 ///    when the GCP has gone `max_inside_travel_factor` object radii through the object, or after
 ///    the step budget);
 /// 4. closes the hand where it stopped (FingerCloser) and accepts the grasp when >= `min_contacts`
@@ -78,11 +79,13 @@ struct GraspRrtSettings {
   /// Closer than this to its target point (or inside the object) the GCP keeps its last heading
   /// instead of re-aiming at the closest point, which is undefined there (m) [E].
   double heading_freeze_distance = 0.002;
-  /// Halvings of a colliding approach step that look for the last free fraction: with 3 the
-  /// approach stops within 1/8 of a step (<= 1.25 mm of GCP travel) of the first touch [E].
+  /// Fractions 1/2, 1/4, ... of a colliding approach step tried, the first free one kept: with 3
+  /// the approach ends between 0 and 1/2 step (<= 5 mm of commanded GCP travel) short of the
+  /// first touch, or at the previous node when even 1/8 collides [E].
   std::size_t contact_refinements = 3;
-  /// The approach gives up when the GCP has moved this many object radii (the pointshell's
-  /// torque length) at or inside the surface without the hand touching [E].
+  /// The approach gives up when the GCP has been commanded this many object radii (the
+  /// pointshell's torque length) of travel at or inside the surface without the hand touching
+  /// (the commanded travel, not the achieved one: clamped steps may move it less) [E].
   double max_inside_travel_factor = 2.0;
   /// A Jacobian step whose largest joint change is below this (rad) means the joint limits
   /// block the approach [E].
@@ -283,14 +286,11 @@ class GraspRrt {
     require_positive(settings.max_step_rotation, "settings.max_step_rotation");
     if (settings.closing_steps == 0)
       throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
-    auto non_negative = [](double value, const char* name) {
-      if (!(value >= 0.0) || !std::isfinite(value))
-        throw InvalidArgumentError(name, "must be finite and >= 0, got " + std::to_string(value));
-    };
-    non_negative(settings.heading_freeze_distance, "settings.heading_freeze_distance");
-    non_negative(settings.max_inside_travel_factor, "settings.max_inside_travel_factor");
-    non_negative(settings.min_joint_step, "settings.min_joint_step");
-    non_negative(settings.damping, "settings.damping");
+    require_non_negative(settings.heading_freeze_distance, "settings.heading_freeze_distance");
+    require_non_negative(settings.max_inside_travel_factor, "settings.max_inside_travel_factor");
+    require_non_negative(settings.min_joint_step, "settings.min_joint_step");
+    // > 0: with two or more joints locked at their limits the undamped 6x6 system is singular.
+    require_positive(settings.damping, "settings.damping");
     world_points_.reserve(shell.size());
     world_normals_.reserve(shell.size());
     for (std::size_t p = 0; p < shell.size(); ++p) {
@@ -508,7 +508,8 @@ class GraspRrt {
         return ApproachStop::kJointLimits;
       }
       if (!clock.is_valid_motion(q, next)) {
-        // Touching (or hitting the scene): end within 1/2^k of a step of the contact.
+        // Touching (or hitting the scene): keep the first free one of 1/2, 1/4, ... of the
+        // step (not a bisection: when 1/2 is free the contact may lie anywhere beyond it).
         ++st.approach_collision;
         double fraction = 0.5;
         for (std::size_t k = 0; k < settings_.contact_refinements; ++k, fraction *= 0.5) {

@@ -78,7 +78,8 @@ struct SpaceJustinCheckerSettings {
   /// it reaches into a cupboard: without a margin there, paths that cut a wall's corner between
   /// two samples were the planner's most common failure of the 4x-finer re-check. Obstacle
   /// padding on every link, the blunter fix, also closes the gaps the forearm needs.
-  /// 0: no extra margin.
+  /// 0: no extra margin. Like obstacle_padding, a margin > 0 needs primitive obstacles: a
+  /// triangle-mesh obstacle makes the constructor throw InvalidArgumentError (padded()).
   double hand_obstacle_padding = 0.0;
   /// Tessellation used for GeometryDetail::kDetailed.
   TessellationSettings tessellation = {};

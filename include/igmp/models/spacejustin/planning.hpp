@@ -182,10 +182,10 @@ struct ProblemSettings {
   /// - 5 mm around the target object: without it ~2 % of the solved paths failed the re-check,
   ///   open fingertips grazing the object;
   /// - 2 mm between the hand and the obstacles (hand_obstacle_padding; the arm links see the
-  ///   obstacles exact): without it 7 of 160 solved cupboard runs failed the re-check, fingertips
-  ///   cutting a cupboard wall's corner. Measured over seeds 1-20 at 100000 iterations: with it
-  ///   CAP-RRT solved 20, 20, 20 of 20 on the free can, free bottle and obstacle can cupboard cells
-  ///   (without: 20, 19, 17) and PCA-RRT 20, 20 on the free cupboard cells (17, 17); 5 mm cost
+  ///   obstacles exact). Seeds 1-20, 100000 iterations, 0.15 m retreat chains: without it 7 of the
+  ///   134 solved cupboard runs failed the re-check, fingertips cutting a cupboard wall's corner;
+  ///   with it none did, CAP-RRT solved 20, 20, 20 of 20 on the free can, free bottle and obstacle
+  ///   can cupboard cells (without: 20, 19, 17) and PCA-RRT 20, 20, 10 (17, 17, 12). 5 mm cost
   ///   more than it saved (CAP-RRT 16 instead of 17, PCA-RRT 8 instead of 12 on the cupboard can
   ///   with obstacles). Obstacle padding on every link (obstacle_padding) stays 0: 5 mm of it cost
   ///   CAP-RRT 11 instead of 18 of 20 on the tabletop can with obstacles (30000 iterations).
