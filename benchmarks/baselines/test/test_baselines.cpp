@@ -145,6 +145,22 @@ class ClosingTest : public ::testing::Test {
   }
 };
 
+/// Brute force: the smallest gap between finger i's capsules (at `joints`) and pointshell point
+/// `p` given in the hand frame.
+double finger_point_gap(const HandCollisionModel<spacejustin::Hand>& model, std::size_t i,
+                        const spacejustin::Hand::FingerJoints& joints, const Eigen::Vector3d& p) {
+  const FingerShape s = model.finger_shape(i, joints);
+  double gap = 1e9;
+  for (std::size_t c = 0; c < s.count; ++c) {
+    const Eigen::Vector3d ab = s.capsules[c].b - s.capsules[c].a;
+    const double t = ab.squaredNorm() > 0
+                         ? std::clamp((p - s.capsules[c].a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                         : 0.0;
+    gap = std::min(gap, (p - (s.capsules[c].a + t * ab)).norm() - s.capsules[c].radius);
+  }
+  return gap;
+}
+
 TEST_F(ClosingTest, ContactsLieOnTheFingerSurfaceAndFarObjectsAreNotTouched) {
   baselines::FingerCloser<spacejustin::Hand> closer(hand, shell);
   HandCollisionModel<spacejustin::Hand> model(hand);
@@ -167,16 +183,9 @@ TEST_F(ClosingTest, ContactsLieOnTheFingerSurfaceAndFarObjectsAreNotTouched) {
     ++counted;
     // Brute force: the contact point is within contact distance of a capsule of the finger.
     const Eigen::Vector3d p = hand_T_object * shell.point(closed.contact[i]);
-    const FingerShape s = model.finger_shape(i, closed.joints[i]);
-    double gap = 1e9;
-    for (std::size_t c = 0; c < s.count; ++c) {
-      const Eigen::Vector3d ab = s.capsules[c].b - s.capsules[c].a;
-      const double t = ab.squaredNorm() > 0
-                           ? std::clamp((p - s.capsules[c].a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
-                           : 0.0;
-      gap = std::min(gap, (p - (s.capsules[c].a + t * ab)).norm() - s.capsules[c].radius);
-    }
-    EXPECT_LE(gap, closer.settings().contact_distance + 1e-12) << "finger " << i;
+    EXPECT_LE(finger_point_gap(model, i, closed.joints[i], p),
+              closer.settings().contact_distance + 1e-12)
+        << "finger " << i;
     // Within the joint limits.
     EXPECT_TRUE((closed.joints[i].array() <= hand.finger_upper_limits(i).array() + 1e-12).all());
   }
@@ -199,22 +208,6 @@ TEST_F(ClosingTest, ContactsLieOnTheFingerSurfaceAndFarObjectsAreNotTouched) {
   EXPECT_EQ(none.contacts, 0u);
   for (std::size_t i = 0; i < 5; ++i)
     EXPECT_NEAR(none.joints[i](1), hand.finger_upper_limits(i)(1), 1e-12);
-}
-
-/// Brute force: the smallest gap between finger i's capsules (at `joints`) and pointshell point
-/// `p` given in the hand frame.
-double finger_point_gap(const HandCollisionModel<spacejustin::Hand>& model, std::size_t i,
-                        const spacejustin::Hand::FingerJoints& joints, const Eigen::Vector3d& p) {
-  const FingerShape s = model.finger_shape(i, joints);
-  double gap = 1e9;
-  for (std::size_t c = 0; c < s.count; ++c) {
-    const Eigen::Vector3d ab = s.capsules[c].b - s.capsules[c].a;
-    const double t = ab.squaredNorm() > 0
-                         ? std::clamp((p - s.capsules[c].a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
-                         : 0.0;
-    gap = std::min(gap, (p - (s.capsules[c].a + t * ab)).norm() - s.capsules[c].radius);
-  }
-  return gap;
 }
 
 /// Checks a closed hand against independent oracles: every listed contact is within the contact
