@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <tuple>
 
@@ -27,24 +28,25 @@ constexpr int kSeeds = 20;
 
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
-// margin, 0.25 m retreat chains, PCA-RRT drawing both main-axis rolls, 100000 iterations), minus
-// one as a margin. Issue 5 asks for >= 19 of 20 on every cell: 14 of the 16 cell/variant pairs
-// meet it. Short: CAP-RRT on the cupboard bottle with obstacles (goal search: of ~14000
-// collision-free-IK hand poses per run hardly one gives a valid grasp) and PCA-RRT on the
-// cupboard can with obstacles (it finds 100-300 goals per run, but a quarter of the runs connect
-// none of their trees). No solved run failed the re-check at that commit. The counts are what
-// the planner does today, so a regression fails this test; cells measured at 0 would be reported
-// as skipped, not asserted.
+// margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
+// main-axis rolls, 100000 iterations), minus one as a margin. Issue 5 asks for >= 19 of 20 on
+// every cell: 15 of the 16 cell/variant pairs meet it. Short: CAP-RRT on the cupboard bottle with
+// obstacles (4/20: the few goals its cone-rule poses give there put the wrist at its joint limit,
+// so neither a retreat chain nor an RRT step leaves them). One solved run failed the re-check at
+// that commit (CAP-RRT, cupboard free can, seed 9: the forearm clips the cupboard's left wall
+// between two states 0.01 rad apart); it counts as a failure. The counts are what the planner does
+// today, so a regression fails this test; cells measured at 0 would be reported as skipped, not
+// asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
   static constexpr int kTable[8][2] = {{20, 20},  // tabletop-free-can
                                        {20, 20},  // tabletop-free-bottle
                                        {20, 20},  // tabletop-obstacles-can
                                        {20, 20},  // tabletop-obstacles-bottle
-                                       {20, 20},  // cupboard-free-can
+                                       {19, 20},  // cupboard-free-can
                                        {20, 20},  // cupboard-free-bottle
-                                       {20, 15},  // cupboard-obstacles-can
-                                       {5, 20}};  // cupboard-obstacles-bottle
+                                       {20, 19},  // cupboard-obstacles-can
+                                       {4, 20}};  // cupboard-obstacles-bottle
   return kTable[cell][variant == sj::PlannerVariant::kCapRrt ? 0 : 1];
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1 (about 2-8 s of planning
@@ -243,6 +245,38 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
   for (std::size_t p = 0; p < igmp::kPhaseCount; ++p)
     phases += s.phases.seconds(static_cast<igmp::Phase>(p));
   EXPECT_NEAR(phases, s.seconds_total, 1e-9 + 1e-6 * s.seconds_total);
+}
+
+TEST(GraspMotionPlanner, BadSettingsAreNamed) {
+  auto argument_of = [](const igmp::GraspMotionPlannerSettings& settings) -> std::string {
+    try {
+      settings.validate();
+    } catch (const igmp::InvalidArgumentError& e) {
+      return e.argument();
+    }
+    return "";
+  };
+  igmp::GraspMotionPlannerSettings ok = sj::default_planner_settings();
+  EXPECT_EQ(argument_of(ok), "");
+  ASSERT_EQ(ok.retreat_world_directions.size(), 1u);
+  auto bad = ok;
+  bad.retreat_world_directions.push_back(Eigen::Vector3d::Zero());
+  EXPECT_EQ(argument_of(bad), "settings.retreat_world_directions[1]");
+  bad = ok;
+  bad.retreat_world_directions[0].y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(argument_of(bad), "settings.retreat_world_directions[0]");
+  bad = ok;
+  bad.retreat_distance = -0.1;
+  EXPECT_EQ(argument_of(bad), "settings.retreat_distance");
+  bad = ok;
+  bad.range = 0.0;
+  EXPECT_EQ(argument_of(bad), "settings.range");
+  // The planner refuses them too, before any work.
+  sj::ProblemSettings problem_settings;
+  problem_settings.planner.retreat_world_directions = {Eigen::Vector3d::Zero()};
+  sj::PlanningProblem problem(context(), sj::SceneCell::default_cell(), problem_settings);
+  EXPECT_THROW((void)problem.solve(igmp::StopCondition::iteration_limit(10)),
+               igmp::InvalidArgumentError);
 }
 
 }  // namespace

@@ -105,6 +105,12 @@ struct GraspMotionPlannerSettings {
   /// steps and 14 with 0.35 m in 10; the other cells stayed at 20 of 20 but one.
   double retreat_distance = 0.25;
   std::size_t retreat_steps = 8;
+  /// More retreat chains, as long, one per direction (world frame, normalised here; empty by
+  /// default): the hand moves from the grasp along it with its orientation kept, like a pick
+  /// pipeline's "retreat" motion. For a grasp whose approach axis points into a wall or under a
+  /// shelf, backing off along it collides at once; a direction out of the enclosure (for a
+  /// cupboard, out of its open front) does not. Cost: up to retreat_steps IK calls each per goal.
+  std::vector<Eigen::Vector3d> retreat_world_directions;
   /// Waypoints of the finger-closing motion appended at the goal (>= 1).
   std::size_t closing_steps = 10;
   /// Path shortcutting (random shortcuts + vertex reduction), section 4.2: "smoothed using
@@ -132,6 +138,11 @@ struct GraspMotionPlannerSettings {
       throw InvalidArgumentError("settings.object_main_axis", "is zero");
     if (closing_steps == 0) throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
     require_non_negative(retreat_distance, "settings.retreat_distance");
+    for (std::size_t i = 0; i < retreat_world_directions.size(); ++i) {
+      const std::string name = "settings.retreat_world_directions[" + std::to_string(i) + "]";
+      require_finite(retreat_world_directions[i], name);
+      if (!(retreat_world_directions[i].norm() > 1e-9)) throw InvalidArgumentError(name, "is zero");
+    }
     if (progress_interval == 0)
       throw InvalidArgumentError("settings.progress_interval", "must be >= 1");
   }
@@ -344,17 +355,29 @@ class GraspMotionPlanner {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     }
 
-    /// Seeds a new goal tree with the retreat chain (see Settings::retreat_distance).
+    /// Seeds a new goal tree with the retreat chains (see Settings::retreat_distance): backwards
+    /// along the approach axis, then along each of Settings::retreat_world_directions; each chain
+    /// is a branch from the goal, the root.
     void grow_retreat(TreeType& tree, const Goal& goal) {
       const Settings& s = planner.settings_;
       if (s.retreat_distance <= 0.0 || s.retreat_steps == 0) return;
       const Eigen::Isometry3d world_T_hand = planner.world_T_object_ * goal.grasp.object_T_hand;
-      const Eigen::Vector3d back = -(world_T_hand.linear() * planner.hand_.approach_axis());
+      retreat_chain(tree, world_T_hand, -(world_T_hand.linear() * planner.hand_.approach_axis()));
+      for (const Eigen::Vector3d& d : s.retreat_world_directions)
+        retreat_chain(tree, world_T_hand, d.normalized());
+    }
+
+    /// One retreat chain from the root: the hand moved along the unit `direction` (orientation
+    /// kept) in retreat_steps equal steps, each IK seeded with the previous step and each
+    /// joint-space motion validated; stops at the first failure.
+    void retreat_chain(TreeType& tree, const Eigen::Isometry3d& world_T_hand,
+                       const Eigen::Vector3d& direction) {
+      const Settings& s = planner.settings_;
       const double step = s.retreat_distance / static_cast<double>(s.retreat_steps);
       std::size_t parent = 0;  // the goal itself, the tree's root
       for (std::size_t k = 1; k <= s.retreat_steps; ++k) {
         Eigen::Isometry3d target = world_T_hand;
-        target.translation() += (step * static_cast<double>(k)) * back;
+        target.translation() += (step * static_cast<double>(k)) * direction;
         std::optional<Configuration> q;
         {
           auto scope = stats().phases.scope(Phase::kIk);
