@@ -241,6 +241,12 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
   EXPECT_EQ(s.goal_attempts, s.hand_samples_rejected + s.map_rejections + s.ik_calls);
   EXPECT_EQ(s.ik_calls, s.ik_failures + s.collision_rejections + s.grasp_rejections +
                             s.closing_rejections + s.goals_found);
+  // Every goal tries each retreat chain (approach axis + world directions) at least once and at
+  // most retreat_steps times.
+  const auto& planner_settings = problem.settings().planner;
+  const std::uint64_t chains = 1 + planner_settings.retreat_world_directions.size();
+  EXPECT_GE(s.ik_calls_retreat, s.goals_found * chains);
+  EXPECT_LE(s.ik_calls_retreat, s.goals_found * chains * planner_settings.retreat_steps);
   double phases = 0.0;
   for (std::size_t p = 0; p < igmp::kPhaseCount; ++p)
     phases += s.phases.seconds(static_cast<igmp::Phase>(p));
@@ -266,12 +272,15 @@ TEST(GraspMotionPlanner, BadSettingsAreNamed) {
   bad.retreat_world_directions[0].y() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(argument_of(bad), "settings.retreat_world_directions[0]");
   bad = ok;
+  bad.retreat_world_directions[0].x() = 1e200;  // finite, but its norm overflows
+  EXPECT_EQ(argument_of(bad), "settings.retreat_world_directions[0]");
+  bad = ok;
   bad.retreat_distance = -0.1;
   EXPECT_EQ(argument_of(bad), "settings.retreat_distance");
   bad = ok;
   bad.range = 0.0;
   EXPECT_EQ(argument_of(bad), "settings.range");
-  // The planner refuses them too, before any work.
+  // The planner refuses them too, when solve() builds it, before any planning.
   sj::ProblemSettings problem_settings;
   problem_settings.planner.retreat_world_directions = {Eigen::Vector3d::Zero()};
   sj::PlanningProblem problem(context(), sj::SceneCell::default_cell(), problem_settings);

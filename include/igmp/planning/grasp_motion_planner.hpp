@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -99,8 +100,9 @@ struct GraspMotionPlannerSettings {
   /// straight steps of up to `retreat_distance` in total (IK seeded with the previous step, each
   /// joint-space motion validated), and the steps join the goal tree as a chain. With the open
   /// hand a few centimetres from the object, most random RRT steps from the grasp collide (a
-  /// narrow passage, worst in the cupboard); the retreat chain is the way out. 0 disables it.
-  /// 0.25 m in 8 steps of ~3 cm, measured on SpaceJustin (seeds 1-20, 100000 iterations):
+  /// narrow passage, worst in the cupboard); the retreat chains are the way out. 0 disables them
+  /// all (this chain and those of retreat_world_directions). 0.25 m in 8 steps of ~3 cm, measured
+  /// on SpaceJustin before retreat_world_directions existed (seeds 1-20, 100000 iterations):
   /// PCA-RRT solved 15 of 20 on the cupboard can with obstacles, against 10 with 0.15 m in 5
   /// steps and 14 with 0.35 m in 10; the other cells stayed at 20 of 20 but one.
   double retreat_distance = 0.25;
@@ -141,7 +143,9 @@ struct GraspMotionPlannerSettings {
     for (std::size_t i = 0; i < retreat_world_directions.size(); ++i) {
       const std::string name = "settings.retreat_world_directions[" + std::to_string(i) + "]";
       require_finite(retreat_world_directions[i], name);
-      if (!(retreat_world_directions[i].norm() > 1e-9)) throw InvalidArgumentError(name, "is zero");
+      const double norm = retreat_world_directions[i].norm();
+      if (!(norm > 1e-9)) throw InvalidArgumentError(name, "is zero");
+      if (!std::isfinite(norm)) throw InvalidArgumentError(name, "is too large to normalise");
     }
     if (progress_interval == 0)
       throw InvalidArgumentError("settings.progress_interval", "must be >= 1");
