@@ -20,6 +20,7 @@
 
 #include "igmp/collision/fcl/spacejustin_checker.hpp"
 #include "igmp/core/random.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -361,12 +362,8 @@ TEST(SpaceJustinChecker, ObjectPaddingKeepsTheHandAtADistance) {
   // Bad margins are named.
   SpaceJustinChecker::Settings negative;
   negative.object_padding = -0.001;
-  try {
-    SpaceJustinChecker bad(robot, scene, negative);
-    ADD_FAILURE() << "a negative padding was accepted";
-  } catch (const igmp::InvalidArgumentError& e) {
-    EXPECT_EQ(e.argument(), "settings.object_padding");
-  }
+  EXPECT_EQ(igmp::test::thrown_argument([&] { SpaceJustinChecker bad(robot, scene, negative); }),
+            "settings.object_padding");
 }
 
 // Obstacle padding: over a large slab, the padded checker at height h gives the exact checker's
@@ -449,12 +446,8 @@ TEST(SpaceJustinChecker, HandObstacleMarginAppliesToTheHandOnly) {
   EXPECT_GT(arm_spared, 10);    // arm links near an obstacle are not affected by it
   SpaceJustinChecker::Settings bad;
   bad.hand_obstacle_padding = -0.001;
-  try {
-    SpaceJustinChecker rejected(robot, scene, bad);
-    ADD_FAILURE() << "a negative hand margin was accepted";
-  } catch (const igmp::InvalidArgumentError& e) {
-    EXPECT_EQ(e.argument(), "settings.hand_obstacle_padding");
-  }
+  EXPECT_EQ(igmp::test::thrown_argument([&] { SpaceJustinChecker rejected(robot, scene, bad); }),
+            "settings.hand_obstacle_padding");
 }
 
 // Fingertips may touch the object in a grasp, the palm may not.

@@ -13,6 +13,7 @@
 #include "igmp/core/error.hpp"
 #include "igmp/core/random.hpp"
 #include "igmp/grasp/convex_hull.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -195,12 +196,7 @@ TEST(ConvexHull, DuplicatePointsOnlyAreLowerDimensional) {
 TEST(ConvexHull, NonFinitePointThrowsNamingIt) {
   Points<3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.1, NAN, 0}};
   igmp::ConvexHull<3> hull;
-  try {
-    (void)hull.compute(pts);
-    FAIL() << "expected InvalidArgumentError";
-  } catch (const igmp::InvalidArgumentError& e) {
-    EXPECT_EQ(e.argument(), "points[4]");
-  }
+  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)hull.compute(pts); }), "points[4]");
 }
 
 TEST(ConvexHull, ReuseGivesSameResultAsFreshObject) {

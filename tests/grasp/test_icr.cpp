@@ -13,6 +13,7 @@
 #include "igmp/core/random.hpp"
 #include "igmp/geometry/pointshell_generators.hpp"
 #include "igmp/grasp/icr.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -233,38 +234,31 @@ TEST(Icr, ResultCopyMatchesComputer) {
 }
 
 TEST(Icr, Validation) {
-  const auto argument_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const igmp::InvalidArgumentError& e) {
-      return e.argument();
-    }
-    return std::string("none");
-  };
-  EXPECT_EQ(argument_of([] {
+  using igmp::test::thrown_argument;
+  EXPECT_EQ(thrown_argument([] {
               igmp::IcrComputer(igmp::IcrSettings{{}, 0.0});
             }),
             "settings.quality_fraction");
-  EXPECT_EQ(argument_of([] {
+  EXPECT_EQ(thrown_argument([] {
               igmp::IcrComputer(igmp::IcrSettings{{}, 1.5});
             }),
             "settings.quality_fraction");
-  EXPECT_EQ(argument_of([] {
+  EXPECT_EQ(thrown_argument([] {
               igmp::IcrComputer(igmp::IcrSettings{{0.5, 2, true}, 0.5});
             }),
             "settings.cone_edges");
   igmp::IcrComputer icr;
-  EXPECT_EQ(argument_of([&] { (void)icr.compute(can(), std::vector<std::uint32_t>{}); }),
+  EXPECT_EQ(thrown_argument([&] { (void)icr.compute(can(), std::vector<std::uint32_t>{}); }),
             "prototype");
   const auto proto = can_prototype();
   const std::vector<std::vector<std::uint32_t>> one_list = {{1, 2}};
-  EXPECT_EQ(argument_of([&] { (void)icr.compute(can(), proto, one_list); }), "candidates");
+  EXPECT_EQ(thrown_argument([&] { (void)icr.compute(can(), proto, one_list); }), "candidates");
   const std::vector<std::vector<std::uint32_t>> bad = {
       {1}, {2}, {3}, {static_cast<std::uint32_t>(can().size())}};
-  EXPECT_EQ(argument_of([&] { (void)icr.compute(can(), proto, bad); }), "candidates[3]");
+  EXPECT_EQ(thrown_argument([&] { (void)icr.compute(can(), proto, bad); }), "candidates[3]");
   std::vector<std::uint32_t> out_of_range = proto;
   out_of_range[1] = static_cast<std::uint32_t>(can().size());
-  EXPECT_EQ(argument_of([&] { (void)icr.compute(can(), out_of_range); }), "contacts[1]");
+  EXPECT_EQ(thrown_argument([&] { (void)icr.compute(can(), out_of_range); }), "contacts[1]");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "igmp/geometry/pointshell.hpp"
 #include "igmp/geometry/pointshell_generators.hpp"
 #include "igmp/geometry/superellipsoid.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -215,44 +216,41 @@ TEST(PointshellGenerators, MeshValidation) {
                igmp::InvalidArgumentError);
 }
 
-std::string argument_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const igmp::InvalidArgumentError& e) {
-    return e.argument();
-  }
-  return "none";
-}
-
 TEST(Pointshell, ValidationNamesTheArgument) {
   using V = std::vector<Vector3>;
   using I = std::vector<std::uint32_t>;
   const V pts = {Vector3(1, 0, 0), Vector3(0, 1, 0)};
   const V nrm = {Vector3(2, 0, 0), Vector3(0, 1, 0)};
-  EXPECT_EQ(argument_of([&] { igmp::Pointshell(V{}, V{}, I{0}, I{}); }), "points");
-  EXPECT_EQ(argument_of([&] { igmp::Pointshell(pts, V{nrm[0]}, I{0, 0, 0}, I{}); }), "normals");
-  EXPECT_EQ(argument_of([&] {
+  EXPECT_EQ(igmp::test::thrown_argument([&] { igmp::Pointshell(V{}, V{}, I{0}, I{}); }), "points");
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
+              igmp::Pointshell(pts, V{nrm[0]}, I{0, 0, 0}, I{});
+            }),
+            "normals");
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
               igmp::Pointshell(pts, V{nrm[0], Vector3::Zero()}, I{0, 0, 0}, I{});
             }),
             "normals[1]");
-  EXPECT_EQ(argument_of([&] {
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
               igmp::Pointshell(V{pts[0], Vector3(NAN, 0, 0)}, nrm, I{0, 0, 0}, I{});
             }),
             "points[1]");
-  EXPECT_EQ(argument_of([&] { igmp::Pointshell(pts, nrm, I{0, 0}, I{}); }), "neighbour_offsets");
-  EXPECT_EQ(argument_of([&] {
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
+              igmp::Pointshell(pts, nrm, I{0, 0}, I{});
+            }),
+            "neighbour_offsets");
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
               igmp::Pointshell(pts, nrm, I{0, 1, 1}, I{1});
             }),
             "neighbour_indices");
-  EXPECT_EQ(argument_of([&] {
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
               igmp::Pointshell(pts, nrm, I{0, 1, 2}, I{0, 0});
             }),
             "neighbour_indices");
-  EXPECT_EQ(argument_of([&] {
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
               igmp::Pointshell(pts, nrm, I{0, 1, 2}, I{1, 5});
             }),
             "neighbour_indices");
-  EXPECT_EQ(argument_of([&] {
+  EXPECT_EQ(igmp::test::thrown_argument([&] {
               igmp::Pointshell(pts, nrm, I{0, 1, 2}, I{1, 0}, Vector3(NAN, 0, 0));
             }),
             "reference_point");

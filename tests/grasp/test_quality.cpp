@@ -11,6 +11,7 @@
 #include "igmp/core/random.hpp"
 #include "igmp/geometry/pointshell_generators.hpp"
 #include "igmp/grasp/quality.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -175,12 +176,8 @@ TEST(Quality, WiderConeRaisesQualityOfSymmetricGrasp) {
 
 TEST(Quality, BadContactIndexThrowsNamingIt) {
   const std::vector<std::uint32_t> contacts = {0, 1, static_cast<std::uint32_t>(can().size())};
-  try {
-    (void)igmp::evaluate_grasp(can(), contacts);
-    FAIL();
-  } catch (const igmp::InvalidArgumentError& e) {
-    EXPECT_EQ(e.argument(), "contacts[2]");
-  }
+  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)igmp::evaluate_grasp(can(), contacts); }),
+            "contacts[2]");
 }
 
 }  // namespace

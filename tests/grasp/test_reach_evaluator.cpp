@@ -21,6 +21,7 @@
 #include "igmp/grasp/reachable_points.hpp"
 #include "igmp/grasp/wrench.hpp"
 #include "igmp/models/spacejustin/hand.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -331,12 +332,8 @@ TEST(ReachEvaluator, BadInputThrows) {
   igmp::Rng rng(1);
   Eigen::Isometry3d bad = Eigen::Isometry3d::Identity();
   bad.translation().x() = std::nan("");
-  try {
-    (void)evaluator.evaluate(bad, rng);
-    FAIL() << "no throw";
-  } catch (const igmp::InvalidArgumentError& e) {
-    EXPECT_EQ(e.argument(), "object_T_hand");
-  }
+  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)evaluator.evaluate(bad, rng); }),
+            "object_T_hand");
 }
 
 }  // namespace

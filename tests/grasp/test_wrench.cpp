@@ -9,6 +9,7 @@
 #include "igmp/core/random.hpp"
 #include "igmp/geometry/pointshell_generators.hpp"
 #include "igmp/grasp/wrench.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -17,12 +18,7 @@ using igmp::Vector3;
 TEST(Wrench, SettingsAreValidated) {
   EXPECT_NO_THROW(igmp::validate(igmp::WrenchSettings{}));
   const auto argument_of = [](const igmp::WrenchSettings& s) {
-    try {
-      igmp::validate(s);
-    } catch (const igmp::InvalidArgumentError& e) {
-      return e.argument();
-    }
-    return std::string("none");
+    return igmp::test::thrown_argument([&] { igmp::validate(s); });
   };
   EXPECT_EQ(argument_of({0.0, 8, true}), "settings.friction");
   EXPECT_EQ(argument_of({-0.5, 8, true}), "settings.friction");
@@ -100,12 +96,8 @@ TEST(Wrench, GraspWrenchesConcatenateContactsAndCheckIndices) {
     for (int j = 0; j < 9; ++j) EXPECT_EQ(w[c * 9 + j], igmp::Wrench(expected.col(j)));
   }
   const std::vector<std::uint32_t> bad = {3, static_cast<std::uint32_t>(shell.size())};
-  try {
-    cone.grasp_wrenches(shell, bad, w);
-    FAIL();
-  } catch (const igmp::InvalidArgumentError& e) {
-    EXPECT_EQ(e.argument(), "contacts[1]");
-  }
+  EXPECT_EQ(igmp::test::thrown_argument([&] { cone.grasp_wrenches(shell, bad, w); }),
+            "contacts[1]");
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "igmp/grasp/quality.hpp"
 #include "igmp/models/spacejustin/planning.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -254,16 +255,11 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
 }
 
 TEST(GraspMotionPlanner, BadSettingsAreNamed) {
-  auto argument_of = [](const igmp::GraspMotionPlannerSettings& settings) -> std::string {
-    try {
-      settings.validate();
-    } catch (const igmp::InvalidArgumentError& e) {
-      return e.argument();
-    }
-    return "";
+  auto argument_of = [](const igmp::GraspMotionPlannerSettings& settings) {
+    return igmp::test::thrown_argument([&] { settings.validate(); });
   };
   igmp::GraspMotionPlannerSettings ok = sj::default_planner_settings();
-  EXPECT_EQ(argument_of(ok), "");
+  EXPECT_EQ(argument_of(ok), igmp::test::kNoThrow);
   ASSERT_EQ(ok.retreat_world_directions.size(), 1u);
   auto bad = ok;
   bad.retreat_world_directions.push_back(Eigen::Vector3d::Zero());

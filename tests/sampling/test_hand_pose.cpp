@@ -9,6 +9,7 @@
 
 #include "igmp/core/random.hpp"
 #include "igmp/sampling/hand_pose.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -344,38 +345,35 @@ TEST(HandPose, HandOverloadsUseTheHandsAxes) {
 TEST(HandPose, BadInputThrowsNamingTheArgument) {
   const Vector3 p(0.1, 0, 0), c = Vector3::Zero(), a = Vector3::UnitZ(), x = Vector3::UnitX();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto argument_of = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const igmp::InvalidArgumentError& e) {
-      return e.argument();
-    }
-    return "(no throw)";
-  };
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(c, c, a, x); }), "object_p_hand");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_main_axis(c, c, a, x, a); }), "object_p_hand");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(Vector3(nan, 0, 0), c, a, x); }),
+  using igmp::test::thrown_argument;
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(c, c, a, x); }), "object_p_hand");
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_main_axis(c, c, a, x, a); }),
             "object_p_hand");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(p, Vector3(0, nan, 0), a, x); }),
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(Vector3(nan, 0, 0), c, a, x); }),
+            "object_p_hand");
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(p, Vector3(0, nan, 0), a, x); }),
             "object_p_centre");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(p, c, Vector3::Zero(), x); }),
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(p, c, Vector3::Zero(), x); }),
             "hand_approach");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(p, c, a, Vector3::Zero()); }),
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(p, c, a, Vector3::Zero()); }),
             "hand_palm_x");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(p, c, a, -2.0 * a); }),
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(p, c, a, -2.0 * a); }),
             "hand_palm_x");
   ConeRollSettings bad;
   bad.cone_angle = 0.0;
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(p, c, a, x, bad); }), "cone_angle");
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(p, c, a, x, bad); }),
+            "cone_angle");
   bad.cone_angle = kPi;
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(p, c, a, x, bad); }), "cone_angle");
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(p, c, a, x, bad); }),
+            "cone_angle");
   bad.cone_angle = nan;
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_cone_rule(p, c, a, x, bad); }), "cone_angle");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_main_axis(p, c, a, x, Vector3::Zero()); }),
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_cone_rule(p, c, a, x, bad); }),
+            "cone_angle");
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_main_axis(p, c, a, x, Vector3::Zero()); }),
             "object_main_axis");
-  EXPECT_EQ(argument_of([&] { (void)igmp::hand_pose_with_roll_target(p, c, a, x, -p); }),
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::hand_pose_with_roll_target(p, c, a, x, -p); }),
             "object_roll_target");
-  EXPECT_EQ(argument_of([&] { (void)igmp::cone_plane_intersection(Vector3::Zero(), 1.0); }),
+  EXPECT_EQ(thrown_argument([&] { (void)igmp::cone_plane_intersection(Vector3::Zero(), 1.0); }),
             "approach_direction");
 }
 

@@ -12,6 +12,7 @@
 #include "igmp/core/concepts.hpp"
 #include "igmp/core/random.hpp"
 #include "igmp/sampling/pca_sampler.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -299,12 +300,7 @@ TEST(PcaSymmetricEigen, ResidualOrthonormalityAndOrder) {
 TEST(PcaSampler, BadSettingsThrow) {
   const auto region = can_region();
   auto expect_throw = [&](PcaSamplerSettings s, const std::string& argument) {
-    try {
-      PcaSampler sampler(region, s);
-      ADD_FAILURE() << "no throw for " << argument;
-    } catch (const igmp::InvalidArgumentError& e) {
-      EXPECT_EQ(e.argument(), argument) << e.what();
-    }
+    EXPECT_EQ(igmp::test::thrown_argument([&] { PcaSampler sampler(region, s); }), argument);
   };
   PcaSamplerSettings s;
   s.min_samples = 1;

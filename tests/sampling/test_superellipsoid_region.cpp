@@ -9,6 +9,7 @@
 
 #include "igmp/core/random.hpp"
 #include "igmp/sampling/superellipsoid_region.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -217,12 +218,8 @@ TEST(SuperellipsoidRegion, BadRangesThrowNamingTheArgument) {
 
   auto expect_throw = [&](SuperellipsoidParameters lo, SuperellipsoidParameters hi,
                           SuperellipsoidShape sh, const std::string& argument) {
-    try {
-      SuperellipsoidRegion region(lo, hi, sh);
-      ADD_FAILURE() << "no throw for " << argument;
-    } catch (const igmp::InvalidArgumentError& e) {
-      EXPECT_EQ(e.argument(), argument) << e.what();
-    }
+    EXPECT_EQ(igmp::test::thrown_argument([&] { SuperellipsoidRegion region(lo, hi, sh); }),
+              argument);
   };
   auto lo = lower, hi = upper;
   lo(1) = 0.2;  // a2 min > max
