@@ -30,29 +30,29 @@ constexpr int kSeeds = 20;
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
 // margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
-// main-axis rolls, 100000 iterations), minus one as a margin. Issue 5 asks for >= 19 of 20 on
-// every cell: 15 of the 16 cell/variant pairs meet it. Short: CAP-RRT on the cupboard bottle with
-// obstacles (4/20: the few goals its cone-rule poses give there put the wrist at its joint limit,
-// so neither a retreat chain nor an RRT step leaves them). One solved run failed the re-check at
-// that commit (CAP-RRT, cupboard free can, seed 9: the forearm clips the cupboard's left wall
-// between two states 0.01 rad apart); it counts as a failure. The counts are what the planner does
-// today, so a regression fails this test; cells measured at 0 would be reported as skipped, not
-// asserted.
+// main-axis rolls, 1000000 iterations), minus one as a margin. Issue 5 asks for >= 19 of 20 on
+// every cell: all 16 cell/variant pairs meet it. One solved run fails the re-check (CAP-RRT,
+// cupboard free can, seed 9: the forearm clips the cupboard's left wall between two states 0.01
+// rad apart); it counts as a failure. The counts are what the planner does today, so a regression
+// fails this test.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
-  static constexpr int kTable[8][2] = {{20, 20},  // tabletop-free-can
-                                       {20, 20},  // tabletop-free-bottle
-                                       {20, 20},  // tabletop-obstacles-can
-                                       {20, 20},  // tabletop-obstacles-bottle
-                                       {19, 20},  // cupboard-free-can
-                                       {20, 20},  // cupboard-free-bottle
-                                       {20, 19},  // cupboard-obstacles-can
-                                       {4, 20}};  // cupboard-obstacles-bottle
+  static constexpr int kTable[8][2] = {{20, 20},   // tabletop-free-can
+                                       {20, 20},   // tabletop-free-bottle
+                                       {20, 20},   // tabletop-obstacles-can
+                                       {20, 20},   // tabletop-obstacles-bottle
+                                       {19, 20},   // cupboard-free-can
+                                       {20, 20},   // cupboard-free-bottle
+                                       {20, 20},   // cupboard-obstacles-can
+                                       {20, 20}};  // cupboard-obstacles-bottle
   return kTable[cell][variant == sj::PlannerVariant::kCapRrt ? 0 : 1];
 }
-// A deterministic budget (no wall clock in tests): iterations of Alg. 1 (about 2-8 s of planning
-// per failed run on the 2-core CI machine; the thesis allowed 100 s per query).
-constexpr std::uint64_t kIterationBudget = 100000;
+// A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
+// smaller budget solves identically within a larger one, so only the hard runs pay for it: the
+// slowest solved run, CAP-RRT on the cupboard bottle with obstacles, seed 2, needs 608100
+// iterations (18 s of planning on the 2-core CI machine; the thesis allowed 100 s per query). At
+// 100000 iterations that cell solved 4 of 20, and PCA-RRT the cupboard can with obstacles 19 of 20.
+constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
 
