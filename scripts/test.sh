@@ -8,9 +8,15 @@ cd "$IGMP_ROOT"
 # The SpaceJustin capability map is built once (by the first test that needs it) and shared.
 export IGMP_CACHE_DIR="$IGMP_ROOT/build/cache"
 mkdir -p "$IGMP_CACHE_DIR"
+# RelWithDebInfo with line tables only (-g1): stack traces keep function, file and line, and the
+# builds spend far less time on debug information. Measured on tests/planning/
+# test_grasp_motion_planner.cpp (gcc 12, user time): 98 instead of 118 s to compile (a 15 instead of
+# a 106 MB object), and with ASan + UBSan 374 instead of 630 s.
+BUILD_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
+SANITIZER_FLAGS=("${BUILD_FLAGS[@]}" -DIGMP_BUILD_BENCHMARKS=OFF -DIGMP_BUILD_EXAMPLES=OFF)
 
 echo "== build + test (RelWithDebInfo)"
-cmake -S . -B build/test -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake -S . -B build/test "${BUILD_FLAGS[@]}" >/dev/null
 cmake --build build/test -j"$JOBS"
 ctest --test-dir build/test --output-on-failure -j"$JOBS"
 
@@ -20,15 +26,13 @@ build/test/benchmarks/baselines/thesis_tables --runs 2 --time-limit 5 \
   --csv build/test/smoke.csv >/dev/null
 
 echo "== build + test (ASan + UBSan)"
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIGMP_SANITIZE=address,undefined \
-  -DIGMP_BUILD_BENCHMARKS=OFF -DIGMP_BUILD_EXAMPLES=OFF >/dev/null
+cmake -S . -B build/asan "${SANITIZER_FLAGS[@]}" -DIGMP_SANITIZE=address,undefined >/dev/null
 cmake --build build/asan -j"$JOBS"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j"$JOBS" -E install_and_consume
 
 echo "== build + test (ThreadSanitizer: parallel planners sharing one context)"
-cmake -S . -B build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIGMP_SANITIZE=thread \
-  -DIGMP_BUILD_BENCHMARKS=OFF -DIGMP_BUILD_EXAMPLES=OFF >/dev/null
+cmake -S . -B build/tsan "${SANITIZER_FLAGS[@]}" -DIGMP_SANITIZE=thread >/dev/null
 cmake --build build/tsan -j"$JOBS"
 TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build/tsan --output-on-failure -j"$JOBS"
 
