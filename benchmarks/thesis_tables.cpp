@@ -9,7 +9,9 @@
 /// Usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST] [--csv FILE]
 ///        [--markdown FILE] [--seed-base N] [--tables LIST] [--core-goals K]
 ///   LIST is comma-separated; planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl; cells: the
-///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (default all).
+///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (the default) and
+///   retreat (on request: PCA-RRT and CAP-RRT with and without SpaceJustin's world -x retreat
+///   chain, GraspMotionPlannerSettings::retreat_world_directions, run alternately seed by seed).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -31,6 +33,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -87,11 +90,12 @@ std::vector<std::string> split(const std::string& text) {
 }
 
 void usage() {
-  std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
-               "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
-               "                     [--tables main,phases,geometry,core] [--core-goals K]\n"
-               "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
-               "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";
+  std::cerr
+      << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
+         "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
+         "                     [--tables main,phases,geometry,core,retreat] [--core-goals K]\n"
+         "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
+         "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";
 }
 
 bool has(const std::vector<std::string>& list, const std::string& item) {
@@ -134,7 +138,7 @@ Options parse(int argc, char** argv) {
     } else if (a == "--tables") {
       o.tables = split(value(i));
       for (const auto& t : o.tables)
-        if (!has({"main", "phases", "geometry", "core"}, t))
+        if (!has({"main", "phases", "geometry", "core", "retreat"}, t))
           throw std::runtime_error("unknown table '" + t + "'");
     } else if (a == "--core-goals") {
       o.core_goals = static_cast<std::size_t>(std::stoul(value(i)));
@@ -187,8 +191,9 @@ std::string machine_text() {
 // ---- records and statistics ------------------------------------------------------------------
 
 struct Record {
-  std::string table;    // main, geometry, core
+  std::string table;    // main, geometry, core, retreat
   std::string planner;  // grasp-rrt, pca-rrt, cap-rrt, sequential-ompl, igmp-rrtconnect, ...
+                        // (table retreat: pca-rrt, pca-rrt-no-world-retreat, cap-rrt, ...)
   std::string cell;
   std::string geometry;  // simple / detailed
   int run = 0;
@@ -265,6 +270,9 @@ class Bench {
 
   const spacejustin::PlanningContext& context() const { return context_; }
 
+  /// The planner's suffix that drops the world retreat directions (table retreat).
+  static constexpr std::string_view kNoWorldRetreat = "-no-world-retreat";
+
   Record run_planner(const std::string& planner, SceneCell cell, GeometryDetail detail,
                      std::uint64_t seed) {
     Record r;
@@ -272,7 +280,7 @@ class Bench {
     r.cell = cell.name();
     r.geometry = detail == GeometryDetail::kSimple ? "simple" : "detailed";
     r.seed = seed;
-    if (planner == "pca-rrt" || planner == "cap-rrt")
+    if (planner.starts_with("pca-rrt") || planner.starts_with("cap-rrt"))
       return run_ours(r, planner, cell, detail, seed);
     if (planner == "grasp-rrt") return run_grasp_rrt(r, cell, detail, seed);
     return run_sequential(r, cell, detail, seed);
@@ -366,9 +374,11 @@ class Bench {
   Record& run_ours(Record& r, const std::string& planner, SceneCell cell, GeometryDetail detail,
                    std::uint64_t seed) {
     const auto t0 = Clock::now();
-    const auto variant = planner == "cap-rrt" ? spacejustin::PlannerVariant::kCapRrt
-                                              : spacejustin::PlannerVariant::kPcaRrt;
-    spacejustin::PlanningProblem problem(context_, cell, problem_settings(variant, detail, seed));
+    const auto variant = planner.starts_with("cap-rrt") ? spacejustin::PlannerVariant::kCapRrt
+                                                        : spacejustin::PlannerVariant::kPcaRrt;
+    spacejustin::ProblemSettings settings = problem_settings(variant, detail, seed);
+    if (planner.ends_with(kNoWorldRetreat)) settings.planner.retreat_world_directions.clear();
+    spacejustin::PlanningProblem problem(context_, cell, settings);
     const double setup = seconds_since(t0);
     const auto remaining = std::max(1e-3, options_.time_limit - setup);
     const auto result = problem.solve(StopCondition::time_limit(remaining));
@@ -628,6 +638,29 @@ std::string markdown(const Options& o, const std::vector<Record>& records,
     md << "\n";
   }
 
+  if (has(o.tables, "retreat")) {
+    md << "## Ablation: the world -x retreat chain (`spacejustin::default_planner_settings()`), "
+          "runs alternating seed by seed\n\n| cell | planner | with: median | success | without: "
+          "median | success | with / without (medians) |\n|---|---|---|---|---|---|---|\n";
+    for (const SceneCell& c : o.cells)
+      for (const char* p : {"pca-rrt", "cap-rrt"}) {
+        const Summary with = summarize(select(records, "retreat", p, c.name()));
+        const Summary without = summarize(select(
+            records, "retreat", std::string(p) + std::string(Bench::kNoWorldRetreat), c.name()));
+        if (with.runs == 0) continue;
+        md << "| " << c.name() << " | " << p << " | "
+           << (with.solved ? format_time(with.median) : "-") << " | " << with.solved << "/"
+           << with.runs << " | " << (without.solved ? format_time(without.median) : "-") << " | "
+           << without.solved << "/" << without.runs << " | ";
+        if (with.solved && without.solved)
+          md << std::setprecision(2) << with.median / without.median;
+        else
+          md << "-";
+        md << " |\n";
+      }
+    md << "\n";
+  }
+
   if (has(o.tables, "core")) {
     md << "## Motion core: igmp::RrtConnect vs OMPL RRTConnect (same start, goal set, checker, "
           "range, resolution)\n\n| cell | goals | igmp median | igmp success | OMPL median | OMPL "
@@ -666,11 +699,13 @@ int main(int argc, char** argv) {
     std::vector<Record> records;
     const bool geometry = has(options.tables, "geometry");
     const bool core = has(options.tables, "core");
+    const bool retreat = has(options.tables, "retreat");
     const std::size_t main_total =
         has(options.tables, "main") ? options.cells.size() * options.planners.size() * options.runs
                                     : 0;
     const std::size_t total = main_total + (geometry ? 2 * options.runs : 0) +
-                              (core ? 2 * options.cells.size() * options.runs : 0);
+                              (core ? 2 * options.cells.size() * options.runs : 0) +
+                              (retreat ? 4 * options.cells.size() * options.runs : 0);
     std::size_t done = 0;
     auto progress = [&](const Record& r) {
       ++done;
@@ -704,6 +739,19 @@ int main(int argc, char** argv) {
           progress(records.back());
         }
     }
+    if (retreat)
+      for (const SceneCell& cell : options.cells)
+        for (const char* planner : {"pca-rrt", "cap-rrt"})
+          for (int run = 0; run < options.runs; ++run)
+            for (const std::string& arm :
+                 {std::string(planner), planner + std::string(Bench::kNoWorldRetreat)}) {
+              Record r = bench.run_planner(arm, cell, GeometryDetail::kSimple,
+                                           options.seed_base + static_cast<std::uint64_t>(run));
+              r.table = "retreat";
+              r.run = run;
+              records.push_back(r);
+              progress(records.back());
+            }
     if (core)
       for (const SceneCell& cell : options.cells)
         bench.run_core(cell, records, [&] { progress(records.back()); });
