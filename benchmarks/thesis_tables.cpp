@@ -715,43 +715,31 @@ int main(int argc, char** argv) {
                 << "          " << std::flush;
     };
 
-    if (has(options.tables, "main") || has(options.tables, "phases")) {
+    // One run of `planner`, recorded in `table` with its run index and shown in the progress line.
+    auto run_and_record = [&](const char* table, const std::string& planner, SceneCell cell,
+                              GeometryDetail detail, int run) {
+      Record r = bench.run_planner(planner, cell, detail,
+                                   options.seed_base + static_cast<std::uint64_t>(run));
+      r.table = table;
+      r.run = run;
+      records.push_back(r);
+      progress(records.back());
+    };
+    if (has(options.tables, "main") || has(options.tables, "phases"))
       for (const SceneCell& cell : options.cells)
         for (const std::string& planner : options.planners)
-          for (int run = 0; run < options.runs; ++run) {
-            Record r = bench.run_planner(planner, cell, GeometryDetail::kSimple,
-                                         options.seed_base + static_cast<std::uint64_t>(run));
-            r.table = "main";
-            r.run = run;
-            records.push_back(r);
-            progress(records.back());
-          }
-    }
-    if (geometry) {
-      const SceneCell cell = *SceneCell::parse("cupboard-free-can");
-      for (GeometryDetail d : {GeometryDetail::kSimple, GeometryDetail::kDetailed})
-        for (int run = 0; run < options.runs; ++run) {
-          Record r = bench.run_planner("cap-rrt", cell, d,
-                                       options.seed_base + static_cast<std::uint64_t>(run));
-          r.table = "geometry";
-          r.run = run;
-          records.push_back(r);
-          progress(records.back());
-        }
-    }
-    if (retreat)
-      for (const SceneCell& cell : options.cells)
-        for (const char* planner : {"pca-rrt", "cap-rrt"})
           for (int run = 0; run < options.runs; ++run)
-            for (const std::string& arm :
-                 {std::string(planner), planner + std::string(Bench::kNoWorldRetreat)}) {
-              Record r = bench.run_planner(arm, cell, GeometryDetail::kSimple,
-                                           options.seed_base + static_cast<std::uint64_t>(run));
-              r.table = "retreat";
-              r.run = run;
-              records.push_back(r);
-              progress(records.back());
-            }
+            run_and_record("main", planner, cell, GeometryDetail::kSimple, run);
+    if (geometry)
+      for (GeometryDetail d : {GeometryDetail::kSimple, GeometryDetail::kDetailed})
+        for (int run = 0; run < options.runs; ++run)
+          run_and_record("geometry", "cap-rrt", *SceneCell::parse("cupboard-free-can"), d, run);
+    if (retreat)  // with and without the world retreat chain, alternating seed by seed
+      for (const SceneCell& cell : options.cells)
+        for (const std::string planner : {"pca-rrt", "cap-rrt"})
+          for (int run = 0; run < options.runs; ++run)
+            for (const std::string& arm : {planner, planner + std::string(Bench::kNoWorldRetreat)})
+              run_and_record("retreat", arm, cell, GeometryDetail::kSimple, run);
     if (core)
       for (const SceneCell& cell : options.cells)
         bench.run_core(cell, records, [&] { progress(records.back()); });
