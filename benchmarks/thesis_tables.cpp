@@ -10,8 +10,9 @@
 ///        [--markdown FILE] [--seed-base N] [--tables LIST] [--core-goals K]
 ///   LIST is comma-separated; planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl; cells: the
 ///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (the default) and
-///   retreat (on request: PCA-RRT and CAP-RRT with and without SpaceJustin's world -x retreat
-///   chain, GraspMotionPlannerSettings::retreat_world_directions, run alternately seed by seed).
+///   retreat (on request: PCA-RRT and CAP-RRT, whatever --planners says, with and without
+///   SpaceJustin's world -x retreat chain, GraspMotionPlannerSettings::retreat_world_directions;
+///   per seed the run with the chain first, then the one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -280,8 +281,9 @@ class Bench {
     r.cell = cell.name();
     r.geometry = detail == GeometryDetail::kSimple ? "simple" : "detailed";
     r.seed = seed;
-    if (planner.starts_with("pca-rrt") || planner.starts_with("cap-rrt"))
-      return run_ours(r, planner, cell, detail, seed);
+    for (const std::string ours : {"pca-rrt", "cap-rrt"})
+      if (planner == ours || planner == ours + std::string(kNoWorldRetreat))
+        return run_ours(r, planner, cell, detail, seed);
     if (planner == "grasp-rrt") return run_grasp_rrt(r, cell, detail, seed);
     return run_sequential(r, cell, detail, seed);
   }
@@ -353,7 +355,7 @@ class Bench {
     s.load_capability_map = has(options_.planners, "cap-rrt") ||
                             has(options_.planners, "sequential-ompl") ||
                             has(options_.tables, "geometry") || has(options_.tables, "phases") ||
-                            has(options_.tables, "core");
+                            has(options_.tables, "core") || has(options_.tables, "retreat");
     s.capability_map_progress = [](const CapabilityMapProgress& p) {
       std::cerr << "\rbuilding the capability map: phase " << static_cast<int>(p.phase) << " "
                 << p.done << "/" << p.total << " (" << std::fixed << std::setprecision(0)
@@ -701,8 +703,9 @@ int main(int argc, char** argv) {
     const bool core = has(options.tables, "core");
     const bool retreat = has(options.tables, "retreat");
     const std::size_t main_total =
-        has(options.tables, "main") ? options.cells.size() * options.planners.size() * options.runs
-                                    : 0;
+        has(options.tables, "main") || has(options.tables, "phases")
+            ? options.cells.size() * options.planners.size() * options.runs
+            : 0;
     const std::size_t total = main_total + (geometry ? 2 * options.runs : 0) +
                               (core ? 2 * options.cells.size() * options.runs : 0) +
                               (retreat ? 4 * options.cells.size() * options.runs : 0);

@@ -11,7 +11,8 @@ mkdir -p "$IGMP_CACHE_DIR"
 # RelWithDebInfo with line tables only (-g1): stack traces keep function, file and line, and the
 # builds spend far less time on debug information. Measured on tests/planning/
 # test_grasp_motion_planner.cpp (gcc 12, user time): 98 instead of 118 s to compile (a 15 instead of
-# a 106 MB object), and with ASan + UBSan 374 instead of 630 s.
+# a 106 MB object), and with ASan + UBSan 374 instead of 630 s. The flags stay in each build tree's
+# CMake cache.
 BUILD_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
 SANITIZER_FLAGS=("${BUILD_FLAGS[@]}" -DIGMP_BUILD_BENCHMARKS=OFF -DIGMP_BUILD_EXAMPLES=OFF)
 
@@ -22,7 +23,7 @@ ctest --test-dir build/test --output-on-failure -j"$JOBS"
 
 echo "== scenario benchmark smoke run (so it cannot rot)"
 build/test/benchmarks/baselines/thesis_tables --runs 2 --time-limit 5 \
-  --cells tabletop-free-can,cupboard-obstacles-bottle --tables main \
+  --cells tabletop-free-can,cupboard-obstacles-bottle --tables main,retreat \
   --csv build/test/smoke.csv >/dev/null
 
 echo "== build + test (ASan + UBSan)"

@@ -34,7 +34,8 @@ constexpr int kSeeds = 20;
 // every cell: all 16 cell/variant pairs meet it. One solved run fails the re-check (CAP-RRT,
 // cupboard free can, seed 9: the forearm clips the cupboard's left wall between two states 0.01
 // rad apart); it counts as a failure. The counts are what the planner does today, so a regression
-// fails this test.
+// fails this test (the margin of one is applied where the test computes `required`); cells
+// measured at 0 would be reported as skipped, not asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
   static constexpr int kTable[8][2] = {{20, 20},   // tabletop-free-can
@@ -48,10 +49,13 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   return kTable[cell][variant == sj::PlannerVariant::kCapRrt ? 0 : 1];
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
-// smaller budget solves identically within a larger one, so only the hard runs pay for it: the
-// slowest solved run, CAP-RRT on the cupboard bottle with obstacles, seed 2, needs 608100
-// iterations (18 s of planning on the 2-core CI machine; the thesis allowed 100 s per query). At
-// 100000 iterations that cell solved 4 of 20, and PCA-RRT the cupboard can with obstacles 19 of 20.
+// smaller budget solves identically within a larger one (for budgets of at least
+// ShortcutSettings::max_attempts, 100, since shortcutting is handed the same stop condition), so
+// only the hard runs pay for it. The most iterations a solved run needs is 608100 (CAP-RRT,
+// cupboard bottle with obstacles, seed 2; 18 s of planning on the 2-core CI machine with another
+// run on the other core; the thesis allowed 100 s per query). A failed run costs the whole budget,
+// about 30 s. At 100000 iterations that cell solved 4 of 20, and PCA-RRT the cupboard can with
+// obstacles 19 of 20.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
