@@ -281,9 +281,13 @@ class Bench {
     r.cell = cell.name();
     r.geometry = detail == GeometryDetail::kSimple ? "simple" : "detailed";
     r.seed = seed;
-    for (const std::string ours : {"pca-rrt", "cap-rrt"})
-      if (planner == ours || planner == ours + std::string(kNoWorldRetreat))
-        return run_ours(r, planner, cell, detail, seed);
+    for (const auto variant :
+         {spacejustin::PlannerVariant::kPcaRrt, spacejustin::PlannerVariant::kCapRrt}) {
+      const std::string ours(spacejustin::to_string(variant));
+      if (planner == ours) return run_ours(r, variant, true, cell, detail, seed);
+      if (planner == ours + std::string(kNoWorldRetreat))
+        return run_ours(r, variant, false, cell, detail, seed);
+    }
     if (planner == "grasp-rrt") return run_grasp_rrt(r, cell, detail, seed);
     return run_sequential(r, cell, detail, seed);
   }
@@ -373,13 +377,13 @@ class Bench {
     return ps;
   }
 
-  Record& run_ours(Record& r, const std::string& planner, SceneCell cell, GeometryDetail detail,
-                   std::uint64_t seed) {
+  /// One PCA-RRT or CAP-RRT query; `world_retreat` false empties the settings'
+  /// retreat_world_directions (table retreat).
+  Record& run_ours(Record& r, spacejustin::PlannerVariant variant, bool world_retreat,
+                   SceneCell cell, GeometryDetail detail, std::uint64_t seed) {
     const auto t0 = Clock::now();
-    const auto variant = planner.starts_with("cap-rrt") ? spacejustin::PlannerVariant::kCapRrt
-                                                        : spacejustin::PlannerVariant::kPcaRrt;
     spacejustin::ProblemSettings settings = problem_settings(variant, detail, seed);
-    if (planner.ends_with(kNoWorldRetreat)) settings.planner.retreat_world_directions.clear();
+    if (!world_retreat) settings.planner.retreat_world_directions.clear();
     spacejustin::PlanningProblem problem(context_, cell, settings);
     const double setup = seconds_since(t0);
     const auto remaining = std::max(1e-3, options_.time_limit - setup);
