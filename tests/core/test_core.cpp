@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <thread>
 
 #include "igmp/core/error.hpp"
@@ -108,6 +112,25 @@ TEST(StopCondition, IterationLimitAndComposition) {
   EXPECT_THROW(igmp::StopCondition::time_limit(0.0), igmp::InvalidArgumentError);
   EXPECT_THROW(igmp::StopCondition::time_limit(-1.0), igmp::InvalidArgumentError);
   EXPECT_THROW(igmp::StopCondition::iteration_limit(0), igmp::InvalidArgumentError);
+}
+
+TEST(StopCondition, WithoutIterationLimitKeepsDeadlineAndFlags) {
+  std::atomic<bool> cancel{false};
+  const auto all = igmp::StopCondition::iteration_limit(10) ||
+                   igmp::StopCondition::time_limit(3600.0) ||
+                   igmp::StopCondition::cancel_flag(cancel);
+  const auto rest = all.without_iteration_limit();
+  EXPECT_EQ(all.check(10), igmp::StopReason::kIterationLimit);
+  EXPECT_EQ(rest.check(10), igmp::StopReason::kNone);
+  EXPECT_EQ(rest.check(std::numeric_limits<std::uint64_t>::max() - 1), igmp::StopReason::kNone);
+  ASSERT_TRUE(rest.deadline().has_value());
+  EXPECT_EQ(*rest.deadline(), *all.deadline());
+  cancel = true;
+  EXPECT_EQ(rest.check(0), igmp::StopReason::kCancelled);
+  const auto expired = igmp::StopCondition::time_limit(1e-9).without_iteration_limit();
+  while (std::chrono::steady_clock::now() < *expired.deadline()) {
+  }
+  EXPECT_EQ(expired.check(0), igmp::StopReason::kTimeLimit);
 }
 
 TEST(StopCondition, TimeLimitFiresAfterTheDeadlineOnly) {

@@ -49,9 +49,8 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   return kTable[cell][variant == sj::PlannerVariant::kCapRrt ? 0 : 1];
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
-// smaller budget solves identically within a larger one (for budgets of at least
-// ShortcutSettings::max_attempts, 100, since shortcutting is handed the same stop condition), so
-// only the hard runs pay for it. The most iterations a solved run needs is 608100 (CAP-RRT,
+// smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
+// so only the hard runs pay for it. The most iterations a solved run needs is 608100 (CAP-RRT,
 // cupboard bottle with obstacles, seed 2; 18 s of planning on the 2-core CI machine with another
 // run on the other core; the thesis allowed 100 s per query). A failed run costs the whole budget,
 // about 30 s. At 100000 iterations that cell solved 4 of 20, and PCA-RRT the cupboard can with
@@ -218,6 +217,31 @@ TEST(GraspMotionPlanner, SameSeedGivesTheIdenticalPath) {
     EXPECT_EQ(a.statistics.iterations, b.statistics.iterations);
     EXPECT_EQ(a.grasp.icr_quality, b.grasp.icr_quality);
   }
+}
+
+// The iteration limit counts Alg. 1's iterations only: a run solved in N iterations gives the same
+// path within a budget of exactly N as within a large one, also when N is below the 100 shortcut
+// attempts (post-processing keeps the deadline and cancel flags, not the iteration limit). The
+// run: CAP-RRT, seed 6, solved in 10 iterations; without vertex reduction the random shortcuts
+// do all the shortening, so a shortcut phase cut at N attempts returns another path (seen when
+// shortcut_path was handed the planner's stop condition: 3 arm waypoints instead of 2).
+TEST(GraspMotionPlanner, SolvedRunIsTheSameInAnyLargerBudget) {
+  sj::ProblemSettings settings;
+  settings.variant = sj::PlannerVariant::kCapRrt;
+  settings.planner.seed = 6;
+  settings.planner.shortcut_settings.vertex_reduction = false;
+  sj::PlanningProblem large(context(), sj::SceneCell::default_cell(), settings);
+  const auto a = large.solve(igmp::StopCondition::iteration_limit(kIterationBudget));
+  ASSERT_TRUE(a.solved());
+  const std::uint64_t needed = a.statistics.iterations;
+  // Below the shortcut attempts, or the test would not exercise the case.
+  ASSERT_LT(needed, settings.planner.shortcut_settings.max_attempts);
+  sj::PlanningProblem exact(context(), sj::SceneCell::default_cell(), settings);
+  const auto b = exact.solve(igmp::StopCondition::iteration_limit(needed));
+  ASSERT_TRUE(b.solved());
+  EXPECT_EQ(b.statistics.iterations, needed);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i].arm, b.path[i].arm);
 }
 
 TEST(GraspMotionPlanner, StartInCollisionIsRejected) {

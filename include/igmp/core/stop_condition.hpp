@@ -78,6 +78,14 @@ class StopCondition {
   [[nodiscard]] bool should_stop(std::uint64_t iterations) const {
     return check(iterations) != StopReason::kNone;
   }
+  /// The same deadline and cancel flags without the iteration limit: for a later phase whose
+  /// steps are not the caller's iterations (GraspMotionPlanner hands it to path shortcutting,
+  /// which counts shortcut attempts).
+  [[nodiscard]] StopCondition without_iteration_limit() const {
+    StopCondition c = *this;
+    c.max_iterations_ = std::numeric_limits<std::uint64_t>::max();
+    return c;
+  }
   /// The deadline, when there is one.
   [[nodiscard]] std::optional<Clock::time_point> deadline() const { return deadline_; }
 

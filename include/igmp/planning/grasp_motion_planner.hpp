@@ -517,7 +517,11 @@ class GraspMotionPlanner {
       stats().path_length_before_shortcut = path_length(arm_path);
       if (planner.settings_.shortcut && arm_path.size() > 2) {
         const auto t0 = std::chrono::steady_clock::now();
-        (void)shortcut_path(arm_path, checker, planner.settings_.shortcut_settings, stop, rng);
+        // The deadline and cancel flags still apply; the iteration limit counts Alg. 1's
+        // iterations, not shortcut attempts, so it does not (a run solved within a budget
+        // returns the same path within any larger one).
+        (void)shortcut_path(arm_path, checker, planner.settings_.shortcut_settings,
+                            stop.without_iteration_limit(), rng);
         stats().seconds_shortcutting =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
