@@ -18,9 +18,9 @@
 /// 3. moves by damped-pseudo-inverse Jacobian steps limited to `max_step_translation` (10 mm) and
 ///    `max_step_rotation` (10 deg), joints clamped at their limits, up to `max_approach_steps`
 ///    (300); every step is a motion-checked edge added to the tree; it stops when the hand
-///    touches: of the first step that would collide it keeps the first free one of 1/2, 1/4 and
-///    1/8 of the step (`contact_refinements`), so it ends up to half a step short of the contact
-///    (it also stops when the joint limits block every motion,
+///    touches: the first step that would collide is bisected (`contact_refinements` halvings,
+///    3), so the approach ends within 1/8 step (1.25 mm of commanded GCP travel) short of the
+///    first contact (it also stops when the joint limits block every motion,
 ///    when the GCP has gone `max_inside_travel_factor` object radii through the object, or after
 ///    the step budget);
 /// 4. closes the hand where it stopped (FingerCloser) and accepts the grasp when >= `min_contacts`
@@ -79,9 +79,10 @@ struct GraspRrtSettings {
   /// Closer than this to its target point (or inside the object) the GCP keeps its last heading
   /// instead of re-aiming at the closest point, which is undefined there (m) [E].
   double heading_freeze_distance = 0.002;
-  /// Fractions 1/2, 1/4, ... of a colliding approach step tried, the first free one kept: with 3
-  /// the approach ends between 0 and 1/2 step (<= 5 mm of commanded GCP travel) short of the
-  /// first touch, or at the previous node when even 1/8 collides [E].
+  /// Halvings of the bisection of a colliding approach step for the first contact along it: the
+  /// approach ends at the largest free fraction found, within 2^-contact_refinements of a step
+  /// short of the contact (3: 1/8 step, <= 1.25 mm of commanded GCP travel), or at the previous
+  /// node when even 1/8 of the step collides [E].
   std::size_t contact_refinements = 3;
   /// The approach gives up when the GCP has been commanded this many object radii (the
   /// pointshell's torque length) of travel at or inside the surface without the hand touching
@@ -223,29 +224,29 @@ inline std::vector<Eigen::Vector3d> spiral_directions(std::size_t n) {
 /// clamping). Without it, SpaceJustin's narrow wrist (-45..80, -45..135 deg) left its limits
 /// within a few steps and ended 82 % of the approaches there (3476 of 4237, tabletop-free-can,
 /// seed 1), most of them far from the object.
-template <class Q>
-Q clamped_dls_step(const Eigen::Matrix<double, 6, Eigen::Dynamic>& jac,
-                   const Eigen::Matrix<double, 6, 1>& twist, const Q& q, const Q& lower,
-                   const Q& upper, double damping) {
+/// `Jacobian` is 6 x n, fixed-size for a fixed-size Q (nothing allocates then).
+template <class Q, class Jacobian>
+Q clamped_dls_step(const Jacobian& jac, const Eigen::Matrix<double, 6, 1>& twist, const Q& q,
+                   const Q& lower, const Q& upper, double damping) {
   const Eigen::Index n = q.size();
   Q fixed = Q::Zero(n);
-  std::vector<bool> locked(static_cast<std::size_t>(n), false);
+  Eigen::Array<bool, Q::RowsAtCompileTime, 1> locked =
+      Eigen::Array<bool, Q::RowsAtCompileTime, 1>::Constant(n, false);
   Q dq = Q::Zero(n);
   for (Eigen::Index round = 0; round <= n; ++round) {
-    Eigen::Matrix<double, 6, Eigen::Dynamic> free = jac;
+    Jacobian free = jac;
     for (Eigen::Index j = 0; j < n; ++j)
-      if (locked[static_cast<std::size_t>(j)]) free.col(j).setZero();
+      if (locked(j)) free.col(j).setZero();
     const Eigen::Matrix<double, 6, 1> rest = twist - jac * fixed;
     const Eigen::Matrix<double, 6, 6> jjt =
         free * free.transpose() + damping * Eigen::Matrix<double, 6, 6>::Identity();
     dq = fixed + free.transpose() * jjt.ldlt().solve(rest);
     bool clamped = false;
     for (Eigen::Index j = 0; j < n; ++j) {
-      const std::size_t u = static_cast<std::size_t>(j);
-      if (locked[u]) continue;
+      if (locked(j)) continue;
       const double target = q(j) + dq(j);
       if (target > upper(j) || target < lower(j)) {
-        locked[u] = true;
+        locked(j) = true;
         fixed(j) = std::clamp(target, lower(j), upper(j)) - q(j);
         clamped = true;
       }
@@ -265,6 +266,7 @@ template <Kinematics Arm, Hand H, class Checker>
 class GraspRrt {
  public:
   using Q = typename Arm::Configuration;
+  using Jacobian = Eigen::Matrix<double, 6, Q::RowsAtCompileTime>;
   using F = typename H::FingerJoints;
   using Result = GraspRrtResult<Q, F>;
   using Settings = GraspRrtSettings;
@@ -321,13 +323,11 @@ class GraspRrt {
                                              " entries, the hand has " +
                                              std::to_string(hand_.finger_count()) + " fingers");
     Clock clock(checker_, out.statistics.seconds_collision);
-    Core core(arm_.lower_limits(), arm_.upper_limits(), clock, clock,
-              RrtConnectSettings{settings_.range});
     checker_.set_finger_joints(std::span<const F>(open));
     TreeType tree(from);
     std::size_t node = 0;
     ++out.statistics.grasp_extensions;
-    out.reason = approach(tree, node, core, clock, stop, out.statistics, false);
+    out.reason = approach(tree, node, clock, stop, out.statistics, false);
     out.path = tree.path_from_root(node);
     if (out.reason == ApproachStop::kInterrupted) return out;
     out.accepted = close_and_score(out.path.back(), open, clock, out.statistics, out.closed);
@@ -372,7 +372,7 @@ class GraspRrt {
       }
       ++st.iterations;
       if (uniform01(rng) < settings_.grasp_probability && st.binned_nodes > 0) {
-        if (grasp_extension(tree, core, clock, open, rng, result, stop)) {
+        if (grasp_extension(tree, clock, open, rng, result, stop)) {
           st.tree_size = tree.size();
           return finish(Status::kSolved);
         }
@@ -424,8 +424,8 @@ class GraspRrt {
     return best;
   }
 
-  bool grasp_extension(TreeType& tree, Core& core, Clock& clock, const std::vector<F>& open,
-                       Rng& rng, Result& result, const StopCondition& stop) {
+  bool grasp_extension(TreeType& tree, Clock& clock, const std::vector<F>& open, Rng& rng,
+                       Result& result, const StopCondition& stop) {
     GraspRrtStatistics& st = result.statistics;
     ++st.grasp_extensions;
     std::size_t bin = bins_.size();
@@ -433,7 +433,7 @@ class GraspRrt {
       if (!members_[b].empty() && (bin == bins_.size() || uses_[b] < uses_[bin])) bin = b;
     ++uses_[bin];
     std::size_t node = members_[bin][uniform_index(rng, members_[bin].size())];
-    const ApproachStop reason = approach(tree, node, core, clock, stop, st, true);
+    const ApproachStop reason = approach(tree, node, clock, stop, st, true);
     if (reason == ApproachStop::kInterrupted) return false;
     const Q q = tree.configuration(node);
     ClosedHand<F> closed;
@@ -461,15 +461,15 @@ class GraspRrt {
   /// or inside the surface the GCP keeps its last heading until some part of the hand would touch
   /// (the next step collides); the object then fills the hand. Every step becomes a tree node
   /// (binned when `bin`); `node` ends as the last one.
-  ApproachStop approach(TreeType& tree, std::size_t& node, Core& core, Clock& clock,
-                        const StopCondition& stop, GraspRrtStatistics& st, bool bin) {
+  ApproachStop approach(TreeType& tree, std::size_t& node, Clock& clock, const StopCondition& stop,
+                        GraspRrtStatistics& st, bool bin) {
     Q q = tree.configuration(node);
     Eigen::Vector3d heading = Eigen::Vector3d::Zero();
     double inside_travel = 0.0;
     for (std::size_t step = 0; step < settings_.max_approach_steps; ++step) {
       if (stop.should_stop(st.iterations)) return ApproachStop::kInterrupted;
       Eigen::Isometry3d world_T_hand;
-      const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = jacobian_at(q, world_T_hand);
+      const Jacobian jac = jacobian_at(q, world_T_hand);
       const Eigen::Vector3d gcp = gcp_world(world_T_hand);
       const std::size_t closest = closest_point(gcp);
       const Eigen::Vector3d dx = world_points_[closest] - gcp;
@@ -502,23 +502,25 @@ class GraspRrt {
       const Q dq = detail::clamped_dls_step<Q>(jac, twist, q, arm_.lower_limits(),
                                                arm_.upper_limits(), settings_.damping);
       ++st.approach_steps;
-      Q next = q + dq;
-      if (!(dq.cwiseAbs().maxCoeff() > settings_.min_joint_step) || !core.in_bounds(next)) {
+      // Clamped again: q + (clamp(q + dq) - q) can round one ulp past a limit.
+      const Q next = (q + dq).cwiseMax(arm_.lower_limits()).cwiseMin(arm_.upper_limits());
+      if (!((next - q).cwiseAbs().maxCoeff() > settings_.min_joint_step)) {
         ++st.approach_joint_limit;  // every useful joint is at a limit
         return ApproachStop::kJointLimits;
       }
       if (!clock.is_valid_motion(q, next)) {
-        // Touching (or hitting the scene): keep the first free one of 1/2, 1/4, ... of the
-        // step (not a bisection: when 1/2 is free the contact may lie anywhere beyond it).
+        // Touching (or hitting the scene): bisect the step for the first contact. Validity of
+        // the motion q -> q + t (next - q) is monotone in t (the whole sub-segment is checked),
+        // so [free, blocked] always brackets the first contact.
         ++st.approach_collision;
-        double fraction = 0.5;
-        for (std::size_t k = 0; k < settings_.contact_refinements; ++k, fraction *= 0.5) {
-          next = q + fraction * dq;
-          if (clock.is_valid_motion(q, next)) {
-            node = tree.add(next, node);
-            if (bin) bin_node(tree, node, st);
-            break;
-          }
+        double free = 0.0, blocked = 1.0;
+        for (std::size_t k = 0; k < settings_.contact_refinements; ++k) {
+          const double mid = 0.5 * (free + blocked);
+          (clock.is_valid_motion(q, Q(q + mid * (next - q))) ? free : blocked) = mid;
+        }
+        if (free > 0.0) {
+          node = tree.add(Q(q + free * (next - q)), node);
+          if (bin) bin_node(tree, node, st);
         }
         return ApproachStop::kTouched;
       }
@@ -556,11 +558,11 @@ class GraspRrt {
     return true;
   }
 
-  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_at(const Q& q, Eigen::Isometry3d& pose) const {
+  Jacobian jacobian_at(const Q& q, Eigen::Isometry3d& pose) const {
     if constexpr (requires(Eigen::Matrix<double, 6, Q::RowsAtCompileTime> & j) {
                     arm_.pose_and_jacobian(q, pose, j);
                   }) {
-      Eigen::Matrix<double, 6, Q::RowsAtCompileTime> j;
+      Jacobian j(6, q.size());
       arm_.pose_and_jacobian(q, pose, j);
       return j;
     } else {
