@@ -20,7 +20,8 @@
 ///    (300); every step is a motion-checked edge added to the tree; it stops when the hand
 ///    touches: the first step that would collide is bisected (`contact_refinements` halvings,
 ///    3), so the approach ends within 1/8 step (1.25 mm of commanded GCP travel) short of the
-///    first contact (it also stops when the joint limits block every motion,
+///    first contact, up to the checker's interpolation resolution (it also stops when the joint
+///    limits block every motion,
 ///    when the GCP has gone `max_inside_travel_factor` object radii through the object, or after
 ///    the step budget);
 /// 4. closes the hand where it stopped (FingerCloser) and accepts the grasp when >= `min_contacts`
@@ -81,8 +82,8 @@ struct GraspRrtSettings {
   double heading_freeze_distance = 0.002;
   /// Halvings of the bisection of a colliding approach step for the first contact along it: the
   /// approach ends at the largest free fraction found, within 2^-contact_refinements of a step
-  /// short of the contact (3: 1/8 step, <= 1.25 mm of commanded GCP travel), or at the previous
-  /// node when even 1/8 of the step collides [E].
+  /// short of the contact (3: 1/8 step, <= 1.25 mm of commanded GCP travel; up to the checker's
+  /// interpolation resolution), or at the previous node when even 1/8 of the step collides [E].
   std::size_t contact_refinements = 3;
   /// The approach gives up when the GCP has been commanded this many object radii (the
   /// pointshell's torque length) of travel at or inside the surface without the hand touching
@@ -234,7 +235,7 @@ Q clamped_dls_step(const Jacobian& jac, const Eigen::Matrix<double, 6, 1>& twist
       Eigen::Array<bool, Q::RowsAtCompileTime, 1>::Constant(n, false);
   Q dq = Q::Zero(n);
   for (Eigen::Index round = 0; round <= n; ++round) {
-    Jacobian free = jac;
+    typename Jacobian::PlainObject free = jac;
     for (Eigen::Index j = 0; j < n; ++j)
       if (locked(j)) free.col(j).setZero();
     const Eigen::Matrix<double, 6, 1> rest = twist - jac * fixed;
@@ -509,9 +510,11 @@ class GraspRrt {
         return ApproachStop::kJointLimits;
       }
       if (!clock.is_valid_motion(q, next)) {
-        // Touching (or hitting the scene): bisect the step for the first contact. Validity of
-        // the motion q -> q + t (next - q) is monotone in t (the whole sub-segment is checked),
-        // so [free, blocked] always brackets the first contact.
+        // Touching (or hitting the scene): bisect the step for the first contact. The kept
+        // fraction is always a motion checked from q. Validity of q -> q + t (next - q) is
+        // monotone in t up to the checker's interpolation resolution (a sub-segment is
+        // re-sampled, not a subset of the step's samples), so [free, blocked] brackets the first
+        // contact to that resolution.
         ++st.approach_collision;
         double free = 0.0, blocked = 1.0;
         for (std::size_t k = 0; k < settings_.contact_refinements; ++k) {
@@ -559,9 +562,7 @@ class GraspRrt {
   }
 
   Jacobian jacobian_at(const Q& q, Eigen::Isometry3d& pose) const {
-    if constexpr (requires(Eigen::Matrix<double, 6, Q::RowsAtCompileTime> & j) {
-                    arm_.pose_and_jacobian(q, pose, j);
-                  }) {
+    if constexpr (requires(Jacobian & j) { arm_.pose_and_jacobian(q, pose, j); }) {
       Jacobian j(6, q.size());
       arm_.pose_and_jacobian(q, pose, j);
       return j;
