@@ -274,6 +274,37 @@ TEST(SpaceJustinChecker, HandMadeConfigurationsInEveryScene) {
     }
 }
 
+// The home posture is where the planning tests and benchmarks start, so it must leave the start
+// tree room to grow in every cell: 3 cm of clearance (valid with every obstacle and the object
+// grown by 3 cm), and most RRT steps (0.35 rad, the planner's range, toward uniform samples) free.
+// The earlier home, its hand 10 cm further forward with the thumb at the cupboard's front edge, had
+// 16 mm of clearance on the tabletop with obstacles and 23 of 1000 free steps in the cupboard (the
+// start tree stalled there); this home has >= 35 mm and >= 914 of 1000 in every cell.
+TEST(SpaceJustinChecker, StartPostureLeavesRoomToMove) {
+  const auto robot = igmp::spacejustin::make_robot();
+  const Q home = robot.right_arm.home();
+  const double range = 0.35;
+  const int steps = 1000;
+  for (const SceneCell& cell : SceneCell::all()) {
+    const auto scene = igmp::spacejustin::make_scene(cell);
+    SpaceJustinChecker::Settings grown;
+    grown.obstacle_padding = 0.03;
+    grown.object_padding = 0.03;
+    EXPECT_TRUE(SpaceJustinChecker(robot, scene, grown).is_valid(home)) << cell.name();
+    SpaceJustinChecker checker(robot, scene);
+    igmp::Rng rng(1);
+    int free_steps = 0;
+    for (int k = 0; k < steps; ++k) {
+      const Q target =
+          igmp::uniform_in_box(rng, robot.right_arm.lower_limits(), robot.right_arm.upper_limits());
+      const double distance = (target - home).norm();
+      const Q step = distance <= range ? target : Q(home + (range / distance) * (target - home));
+      free_steps += checker.is_valid_motion(home, step) ? 1 : 0;
+    }
+    EXPECT_GE(free_steps, steps * 3 / 4) << cell.name();
+  }
+}
+
 // Tessellations are inscribed in their primitives, so the detailed model can only miss contacts
 // of the simple one (never add any), and only in borderline cases.
 TEST(SpaceJustinChecker, SimpleAndDetailedAgreeExceptAtTheBorder) {

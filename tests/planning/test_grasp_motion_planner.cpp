@@ -30,19 +30,20 @@ constexpr int kSeeds = 20;
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
 // margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
-// main-axis rolls, 1000000 iterations), minus one as a margin. Issue 5 asks for >= 19 of 20 on
-// every cell: all 16 cell/variant pairs meet it. One solved run fails the re-check (CAP-RRT,
-// cupboard free can, seed 9: the forearm clips the cupboard's left wall between two states 0.01
-// rad apart); it counts as a failure. The counts are what the planner does today, so a regression
-// fails this test (the margin of one is applied where the test computes `required`); cells
-// measured at 0 would be reported as skipped, not asserted.
+// main-axis rolls, 1000000 iterations, the start the home posture (-95, 10, -110, -115, -10, 60, 0)
+// deg), minus one as a margin. Issue 5 asks for >= 19 of 20 on every cell: all 16 cell/variant
+// pairs solve 20 of 20, and every solved run passes the re-check. (From the earlier home, 10 cm
+// further forward, CAP-RRT solved the free cupboard can 19 of 20: seed 9's path clipped the
+// cupboard's left wall between two states 0.01 rad apart.) The counts are what the planner does
+// today, so a regression fails this test (the margin of one is applied where the test computes
+// `required`); cells measured at 0 would be reported as skipped, not asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
   static constexpr int kTable[8][2] = {{20, 20},   // tabletop-free-can
                                        {20, 20},   // tabletop-free-bottle
                                        {20, 20},   // tabletop-obstacles-can
                                        {20, 20},   // tabletop-obstacles-bottle
-                                       {19, 20},   // cupboard-free-can
+                                       {20, 20},   // cupboard-free-can
                                        {20, 20},   // cupboard-free-bottle
                                        {20, 20},   // cupboard-obstacles-can
                                        {20, 20}};  // cupboard-obstacles-bottle
@@ -50,11 +51,11 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
 // smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
-// so only the hard runs pay for it. The most iterations a solved run needs is 608100 (CAP-RRT,
-// cupboard bottle with obstacles, seed 2; 18 s of planning on the 2-core CI machine with another
-// run on the other core; the thesis allowed 100 s per query). A failed run costs the whole budget,
-// about 30 s. At 100000 iterations that cell solved 4 of 20, and PCA-RRT the cupboard can with
-// obstacles 19 of 20.
+// so only the hard runs pay for it. The most iterations a solved run needs is 404823 (CAP-RRT,
+// cupboard bottle with obstacles, seed 7; 17 s of planning on the 2-core CI machine with another
+// run on the other core; the thesis allowed 100 s per query). A failed run would cost the whole
+// budget, about 30 s. At 100000 iterations that cell solves 4 of 20, and the cupboard can with
+// obstacles 17 of 20 with either variant.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
@@ -222,21 +223,25 @@ TEST(GraspMotionPlanner, SameSeedGivesTheIdenticalPath) {
 // The iteration limit counts Alg. 1's iterations only: a run solved in N iterations gives the same
 // path within a budget of exactly N as within a large one, also when N is below the 100 shortcut
 // attempts (post-processing keeps the deadline and cancel flags, not the iteration limit). The
-// run: CAP-RRT, seed 6, solved in 10 iterations; without vertex reduction the random shortcuts
-// do all the shortening, so a shortcut phase cut at N attempts returns another path (seen when
-// shortcut_path was handed the planner's stop condition: 3 arm waypoints instead of 2).
+// run: CAP-RRT, tabletop can with obstacles, seed 6, solved in 11 iterations; without vertex
+// reduction the random shortcuts do all the shortening, so a shortcut phase cut at N attempts
+// returns another path (seen with a copy of the headers that hands shortcut_path the planner's
+// stop condition: 17 waypoints instead of 13). Of the runs solved in under 100 iterations on the
+// four tabletop cells (seeds 1-15, both variants) it was the only one that showed the difference;
+// the others' paths need no random shortcut.
 TEST(GraspMotionPlanner, SolvedRunIsTheSameInAnyLargerBudget) {
   sj::ProblemSettings settings;
   settings.variant = sj::PlannerVariant::kCapRrt;
   settings.planner.seed = 6;
   settings.planner.shortcut_settings.vertex_reduction = false;
-  sj::PlanningProblem large(context(), sj::SceneCell::default_cell(), settings);
+  const sj::SceneCell cell{sj::SceneKind::kTabletop, true, sj::ObjectKind::kSodaCan};
+  sj::PlanningProblem large(context(), cell, settings);
   const auto a = large.solve(igmp::StopCondition::iteration_limit(kIterationBudget));
   ASSERT_TRUE(a.solved());
   const std::uint64_t needed = a.statistics.iterations;
   // Below the shortcut attempts, or the test would not exercise the case.
   ASSERT_LT(needed, settings.planner.shortcut_settings.max_attempts);
-  sj::PlanningProblem exact(context(), sj::SceneCell::default_cell(), settings);
+  sj::PlanningProblem exact(context(), cell, settings);
   const auto b = exact.solve(igmp::StopCondition::iteration_limit(needed));
   ASSERT_TRUE(b.solved());
   EXPECT_EQ(b.statistics.iterations, needed);

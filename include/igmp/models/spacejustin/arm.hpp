@@ -73,7 +73,7 @@ inline constexpr std::array<double, 7> kDhAlpha = {std::numbers::pi / 2,
 inline constexpr double kFlangeToPalm = 0.1011;
 
 /// Right arm home posture (deg), see Arm::home() [E].
-inline constexpr std::array<double, 7> kRightArmHomeDeg = {-90, 10, -105, -100, -10, 60, 0};
+inline constexpr std::array<double, 7> kRightArmHomeDeg = {-95, 10, -110, -115, -10, 60, 0};
 /// Left arm rest posture (deg): upper arm hanging 15 deg outward from vertical, elbow slightly bent
 /// outward, away from the table and the right arm's workspace [E].
 inline constexpr std::array<double, 7> kLeftArmRestDeg = {90, 45, 0, 15, 0, 0, 0};
@@ -178,9 +178,13 @@ class Arm {
     chain_.link_poses(q, out);
   }
 
-  /// A natural collision-free start [E: chosen by us]. Right arm: (-90, 10, -105, -100, -10, 60, 0)
-  /// deg, elbow out to the side at shoulder height (~1.05 m), hand ~0.5 m in front of the right
-  /// chest at ~1.0 m (above a 0.75-0.85 m table), approach axis horizontal, pointing forward-left.
+  /// A natural collision-free start [E: chosen by us]. Right arm: (-95, 10, -110, -115, -10, 60, 0)
+  /// deg, elbow out to the side at shoulder height (~1.05 m), hand at (0.41, -0.25, 1.0) m, in
+  /// front of the right chest above a 0.75-0.85 m table and 19 cm short of the cupboard's front
+  /// (x = 0.60), approach axis horizontal, pointing forward-left. The hand is kept clear of the
+  /// cupboard on purpose: from (-90, 10, -105, -100, -10, 60, 0), the hand 10 cm further forward
+  /// with its thumb at the left wall's front edge, 23 of 1000 RRT steps were free in the cupboard
+  /// cells and the start tree stalled (test StartPostureLeavesRoomToMove pins the difference).
   /// Left arm: its rest posture, `kLeftArmRestDeg`, hanging down beside the torso, 15 deg outward.
   [[nodiscard]] Configuration home() const {
     const std::array<double, 7>& deg = side_ == Side::kRight ? kRightArmHomeDeg : kLeftArmRestDeg;
