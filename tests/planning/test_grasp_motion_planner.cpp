@@ -54,7 +54,7 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 // so only the hard runs pay for it. The most iterations a solved run needs is 404823 (CAP-RRT,
 // cupboard bottle with obstacles, seed 7; 17 s of planning on the 2-core CI machine with another
 // run on the other core; the thesis allowed 100 s per query). A failed run would cost the whole
-// budget, about 30 s. At 100000 iterations that cell solves 4 of 20, and the cupboard can with
+// budget, about 40 s. At 100000 iterations that cell solves 4 of 20, and the cupboard can with
 // obstacles 17 of 20 with either variant.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 

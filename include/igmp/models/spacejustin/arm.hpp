@@ -183,8 +183,9 @@ class Arm {
   /// front of the right chest above a 0.75-0.85 m table and 19 cm short of the cupboard's front
   /// (x = 0.60), approach axis horizontal, pointing forward-left. The hand is kept clear of the
   /// cupboard on purpose: from (-90, 10, -105, -100, -10, 60, 0), the hand 10 cm further forward
-  /// with its thumb at the left wall's front edge, 23 of 1000 RRT steps were free in the cupboard
-  /// cells and the start tree stalled (test StartPostureLeavesRoomToMove pins the difference).
+  /// and 12 cm further out, with its thumb at the left wall's front edge, 23 of 1000 RRT steps
+  /// were free in the cupboard cells and the start tree stalled (test
+  /// StartPostureLeavesRoomToMove pins the difference).
   /// Left arm: its rest posture, `kLeftArmRestDeg`, hanging down beside the torso, 15 deg outward.
   [[nodiscard]] Configuration home() const {
     const std::array<double, 7>& deg = side_ == Side::kRight ? kRightArmHomeDeg : kLeftArmRestDeg;

@@ -176,7 +176,8 @@ class PlanningChecker {
 /// The planner settings of the SpaceJustin problems: the thesis' defaults
 /// (GraspMotionPlannerSettings) plus one more retreat chain, along world -x: toward the robot, out
 /// of the cupboard's open front (scenes.hpp); it runs for every goal, on every cell. Measured
-/// (seeds 1-20, 100000 iterations, verified): PCA-RRT on the cupboard can with obstacles 19 of 20
+/// from the earlier home posture, before fb0c42d (seeds 1-20, 100000 iterations, verified; from
+/// the current home see README, Ablation): PCA-RRT on the cupboard can with obstacles 19 of 20
 /// instead of 15 of 20. Its grasps there come from above, the hand under the shelf's front edge,
 /// where backing off along the approach axis hits the shelf at once. Since the chain's IK draws
 /// from the planner's random stream, every run's stream changes: CAP-RRT went from 20 to 19 of 20
