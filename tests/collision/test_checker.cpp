@@ -20,6 +20,7 @@
 
 #include "igmp/collision/fcl/spacejustin_checker.hpp"
 #include "igmp/core/random.hpp"
+#include "igmp/planning/grasp_motion_planner.hpp"
 #include "test_support/thrown_argument.hpp"
 
 namespace {
@@ -276,14 +277,14 @@ TEST(SpaceJustinChecker, HandMadeConfigurationsInEveryScene) {
 
 // The home posture is where the planning tests and benchmarks start, so it must leave the start
 // tree room to grow in every cell: 3 cm of clearance (valid with every obstacle and the object
-// grown by 3 cm), and most RRT steps (0.35 rad, the planner's range, toward uniform samples) free.
+// grown by 3 cm), and most RRT steps (the planner's default range, toward uniform samples) free.
 // The earlier home, its hand 10 cm further forward with the thumb at the cupboard's front edge, had
 // 16 mm of clearance on the tabletop with obstacles and 23 of 1000 free steps in the cupboard (the
 // start tree stalled there); this home has >= 35 mm and >= 914 of 1000 in every cell.
 TEST(SpaceJustinChecker, StartPostureLeavesRoomToMove) {
   const auto robot = igmp::spacejustin::make_robot();
   const Q home = robot.right_arm.home();
-  const double range = 0.35;
+  const double range = igmp::GraspMotionPlannerSettings{}.range;  // 0.35 rad
   const int steps = 1000;
   for (const SceneCell& cell : SceneCell::all()) {
     const auto scene = igmp::spacejustin::make_scene(cell);
