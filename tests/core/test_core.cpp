@@ -67,6 +67,36 @@ TEST(Random, UniformInBoxStaysInside) {
   }
 }
 
+// gaussian_in_box against the normal distribution it claims: inside a wide box the sample mean
+// and standard deviation are the centre and sigma; against a near bound, the share clamped onto it
+// is the normal tail beyond that bound, P(Z > 1) = erfc(1 / sqrt 2) / 2 = 0.1587.
+TEST(Random, GaussianInBoxHasItsCentreAndSpreadAndClampsTheTail) {
+  igmp::Rng rng(21);
+  const Eigen::Vector2d centre(0.5, -2.0);
+  const double sigma = 0.3;
+  const Eigen::Vector2d wide_lo(-100, -100), wide_hi(100, 100);
+  const Eigen::Vector2d near_lo(-100, -100), near_hi(0.5 + sigma, 100);  // x bound 1 sigma up
+  const int n = 40000;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero(), sum_sq = Eigen::Vector2d::Zero();
+  int clamped = 0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d p = igmp::gaussian_in_box(rng, centre, sigma, wide_lo, wide_hi);
+    sum += p;
+    sum_sq += p.cwiseProduct(p);
+    const Eigen::Vector2d q = igmp::gaussian_in_box(rng, centre, sigma, near_lo, near_hi);
+    ASSERT_LE(q.x(), near_hi.x());
+    if (q.x() == near_hi.x()) ++clamped;
+  }
+  const Eigen::Vector2d mean = sum / n;
+  const Eigen::Vector2d variance = sum_sq / n - mean.cwiseProduct(mean);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(mean(k), centre(k), 0.01);  // 5 standard errors (sigma / sqrt n = 0.0015)
+    EXPECT_NEAR(std::sqrt(variance(k)), sigma, 0.01);
+  }
+  const double tail = 0.5 * std::erfc(1.0 / std::sqrt(2.0));
+  EXPECT_NEAR(static_cast<double>(clamped) / n, tail, 0.01);  // standard error 0.0018
+}
+
 TEST(Validation, NamesTheArgument) {
   Eigen::Vector3d bad(1, std::nan(""), 0);
   try {

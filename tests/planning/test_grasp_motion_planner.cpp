@@ -30,7 +30,8 @@ constexpr int kSeeds = 20;
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
 // margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
-// main-axis rolls, 1000000 iterations, the start the home posture (-95, 10, -110, -115, -10, 60, 0)
+// main-axis rolls, goal trees extending toward local samples half of the time (probability 0.5,
+// sigma 0.4 rad), 1000000 iterations, the start the home posture (-95, 10, -110, -115, -10, 60, 0)
 // deg), minus one as a margin. Issue 5 asks for >= 19 of 20 on every cell: all 16 cell/variant
 // pairs solve 20 of 20, and every solved run passes the re-check. (From the earlier home, 10 cm
 // further forward, CAP-RRT solved the free cupboard can 19 of 20: seed 9's path clipped the
@@ -51,11 +52,11 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
 // smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
-// so only the hard runs pay for it. The most iterations a solved run needs is 404823 (CAP-RRT,
-// cupboard bottle with obstacles, seed 7; 17 s of planning on the 2-core CI machine with another
+// so only the hard runs pay for it. The most iterations a solved run needs is 222436 (CAP-RRT,
+// cupboard bottle with obstacles, seed 2; 5.1 s of planning on the 2-core CI machine with another
 // run on the other core; the thesis allowed 100 s per query). A failed run would cost the whole
-// budget, about 40 s. At 100000 iterations that cell solves 4 of 20, and the cupboard can with
-// obstacles 17 of 20 with either variant.
+// budget, about 40 s. At 100000 iterations that cell solves 18 of 20 with CAP-RRT (4 of 20 before
+// the goal trees' local sampling), every other pair 20 of 20.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
@@ -223,12 +224,12 @@ TEST(GraspMotionPlanner, SameSeedGivesTheIdenticalPath) {
 // The iteration limit counts Alg. 1's iterations only: a run solved in N iterations gives the same
 // path within a budget of exactly N as within a large one, also when N is below the 100 shortcut
 // attempts (post-processing keeps the deadline and cancel flags, not the iteration limit). The
-// run: CAP-RRT, tabletop can with obstacles, seed 6, solved in 11 iterations; without vertex
+// run: CAP-RRT, tabletop can with obstacles, seed 6, solved in 12 iterations; without vertex
 // reduction the random shortcuts do all the shortening, so a shortcut phase cut at N attempts
 // returns another path (seen with a copy of the headers that hands shortcut_path the planner's
-// stop condition: 17 waypoints instead of 13). Of the runs solved in under 100 iterations on the
-// four tabletop cells (seeds 1-15, both variants) it was the only one that showed the difference;
-// the others' paths need no random shortcut.
+// stop condition: 14 waypoints instead of 13). Of the runs solved in under 100 iterations on the
+// four tabletop cells (seeds 1-15, both variants) it was the only one that showed the difference
+// when it was chosen; the others' paths need no random shortcut.
 TEST(GraspMotionPlanner, SolvedRunIsTheSameInAnyLargerBudget) {
   sj::ProblemSettings settings;
   settings.variant = sj::PlannerVariant::kCapRrt;
@@ -309,6 +310,14 @@ TEST(GraspMotionPlanner, BadSettingsAreNamed) {
   bad = ok;
   bad.range = 0.0;
   EXPECT_EQ(argument_of(bad), "settings.range");
+  bad = ok;
+  bad.goal_local_probability = 1.5;
+  EXPECT_EQ(argument_of(bad), "settings.goal_local_probability");
+  bad.goal_local_probability = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(argument_of(bad), "settings.goal_local_probability");
+  bad = ok;
+  bad.goal_local_sigma = 0.0;
+  EXPECT_EQ(argument_of(bad), "settings.goal_local_sigma");
   // The planner refuses them too, when solve() builds it, before any planning.
   sj::ProblemSettings problem_settings;
   problem_settings.planner.retreat_world_directions = {Eigen::Vector3d::Zero()};

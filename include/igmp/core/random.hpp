@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -65,6 +66,19 @@ typename Derived::PlainObject uniform_in_box(std::uniform_random_bit_generator a
                                              const Eigen::MatrixBase<Derived>& upper) {
   typename Derived::PlainObject result(lower.size());
   for (Eigen::Index i = 0; i < lower.size(); ++i) result(i) = uniform(rng, lower(i), upper(i));
+  return result;
+}
+
+/// A point drawn around `centre` with an independent normal deviate of standard deviation `sigma`
+/// per coordinate, clamped into the box [lower, upper] (same-size vectors, sigma >= 0).
+template <class Derived>
+typename Derived::PlainObject gaussian_in_box(std::uniform_random_bit_generator auto& rng,
+                                              const Eigen::MatrixBase<Derived>& centre,
+                                              double sigma, const Eigen::MatrixBase<Derived>& lower,
+                                              const Eigen::MatrixBase<Derived>& upper) {
+  typename Derived::PlainObject result(centre.size());
+  for (Eigen::Index i = 0; i < centre.size(); ++i)
+    result(i) = std::clamp(centre(i) + sigma * standard_normal(rng), lower(i), upper(i));
   return result;
 }
 

@@ -82,6 +82,21 @@ struct GraspMotionPlannerSettings {
   double connect_probability = 0.8;
   /// Largest RRT step in C-space (rad, Euclidean over the arm joints).
   double range = 0.35;
+  /// Local sampling for the goal trees (our addition; the thesis' connectTrees of Alg. 1 line 21
+  /// extends both trees toward uniform samples only): when a goal tree takes its turn to extend,
+  /// with this probability it extends toward a point drawn around one of its own nodes (chosen
+  /// uniformly) with a normal deviate of `goal_local_sigma` rad per joint, clamped into the joint
+  /// limits, instead of toward a uniform sample. A grasp configuration sits in a pocket of the
+  /// free space (the open hand around the object, close to the obstacles): nearly every 0.35 rad
+  /// step toward a uniform sample from there collides, and the goal tree stays at a few dozen
+  /// nodes while the start tree grows to 10^4-10^5. Local steps let it work its way out. On
+  /// SpaceJustin's two cupboard cells with obstacles (seeds 1-20, medians against uniform sampling
+  /// only): CAP-RRT 0.56 s against 1.79 s (can) and 1.07 s against 4.36 s (bottle), PCA-RRT
+  /// 0.19 s against 3.00 s and 0.58 s against 0.76 s; no cell got slower (README, Status). The
+  /// values were chosen on seeds 1-10 of those cells among probabilities 0.5, 0.8, 1.0 and sigmas
+  /// 0.1, 0.2, 0.4. 0 restores the thesis' uniform sampling.
+  double goal_local_probability = 0.5;
+  double goal_local_sigma = 0.4;
   /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
   double min_icr_quality = 1.0;
   /// Roll rule of the hand pose (section 4.1.3).
@@ -134,6 +149,8 @@ struct GraspMotionPlannerSettings {
     probability(connect_probability, "settings.connect_probability");
     probability(main_axis_around_probability, "settings.main_axis_around_probability");
     require_positive(range, "settings.range");
+    probability(goal_local_probability, "settings.goal_local_probability");
+    require_positive(goal_local_sigma, "settings.goal_local_sigma");
     require_non_negative(min_icr_quality, "settings.min_icr_quality");
     require_finite(object_main_axis, "settings.object_main_axis");
     if (object_main_axis.norm() < 1e-12)
@@ -485,20 +502,34 @@ class GraspMotionPlanner {
     }
 
     /// connectTrees(startTree, goalTree[i]) of Alg. 1 line 21, one RRT-Connect round: one tree
-    /// extends toward a uniform sample, the other connects to the new node; the roles alternate.
-    /// Returns (start-tree node, goal-tree node) of the meeting point.
+    /// extends toward a uniform sample (the goal tree, with Settings::goal_local_probability,
+    /// toward a sample around one of its nodes), the other connects to the new node; the roles
+    /// alternate. Returns (start-tree node, goal-tree node) of the meeting point.
     std::optional<std::pair<std::size_t, std::size_t>> connect_trees(std::size_t goal_index) {
       TreeType& goal_tree = goal_trees[goal_index];
       const bool extend_start = extend_start_next;
       extend_start_next = !extend_start_next;
       TreeType& grown = extend_start ? start_tree : goal_tree;
       TreeType& other = extend_start ? goal_tree : start_tree;
-      const ExtendResult step = core.extend(grown, core.sample_uniform(rng));
+      const ExtendResult step =
+          core.extend(grown, extend_start ? core.sample_uniform(rng) : goal_tree_sample(goal_tree));
       if (step.status == ExtendStatus::kTrapped) return std::nullopt;
       const Configuration target = grown.configuration(step.node);
       const ExtendResult joined = core.connect(other, target);
       if (joined.status != ExtendStatus::kReached) return std::nullopt;
       return extend_start ? std::pair{step.node, joined.node} : std::pair{joined.node, step.node};
+    }
+
+    /// The target of a goal tree's extension: around one of its nodes with probability
+    /// Settings::goal_local_probability, else uniform in the joint limits.
+    Configuration goal_tree_sample(const TreeType& goal_tree) {
+      const Settings& s = planner.settings_;
+      if (s.goal_local_probability > 0.0 && uniform01(rng) < s.goal_local_probability) {
+        const Configuration& centre = goal_tree.configuration(uniform_index(rng, goal_tree.size()));
+        return gaussian_in_box(rng, centre, s.goal_local_sigma, planner.arm_.lower_limits(),
+                               planner.arm_.upper_limits());
+      }
+      return core.sample_uniform(rng);
     }
 
     /// Start-tree path to the meeting point, goal-tree path from it to the goal; shortcutting;
