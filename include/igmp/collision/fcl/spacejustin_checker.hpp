@@ -142,8 +142,9 @@ class SpaceJustinChecker {
   }
 
   /// True when every state on the straight segment a -> b, sampled so that no joint moves more
-  /// than settings().motion_resolution between samples, is valid. Endpoints included: a first,
-  /// then the interior in bisection order (midpoint first, for an early exit), b last.
+  /// than settings().motion_resolution between samples, is valid. Endpoints included: b first
+  /// (a planner's new state, the likeliest to collide), then the interior in bisection order
+  /// (midpoint first, for an early exit), a last (usually a tree node, already valid).
   [[nodiscard]] bool is_valid_motion(const Configuration& a, const Configuration& b) {
     const Timer timer(statistics_);
     require_finite(a, "a");
@@ -152,7 +153,7 @@ class SpaceJustinChecker {
     const double largest = (b - a).cwiseAbs().maxCoeff();
     const auto steps =
         static_cast<std::uint64_t>(std::max(1.0, std::ceil(largest / settings_.motion_resolution)));
-    if (!check_state(a, ObjectContact::kForbidden)) return false;
+    if (!check_state(b, ObjectContact::kForbidden)) return false;
     // Interior indices 1..steps-1 level by level: odd multiples of step, step halving.
     std::uint64_t level = 1;
     while (level < steps) level <<= 1;
@@ -162,7 +163,7 @@ class SpaceJustinChecker {
         if (!check_state(a + t * (b - a), ObjectContact::kForbidden)) return false;
       }
     }
-    return steps == 0 || check_state(b, ObjectContact::kForbidden);
+    return a == b || check_state(a, ObjectContact::kForbidden);
   }
 
   /// Sets the finger joints used by is_valid / is_valid_motion (default: Hand::open_joints).
