@@ -10,9 +10,11 @@
 ///        [--markdown FILE] [--seed-base N] [--tables LIST] [--core-goals K]
 ///   LIST is comma-separated; planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl; cells: the
 ///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (the default) and
-///   retreat (on request: PCA-RRT and CAP-RRT, whatever --planners says, with and without
-///   SpaceJustin's world -x retreat chain, GraspMotionPlannerSettings::retreat_world_directions;
-///   per seed the run with the chain first, then the one without).
+///   the ablations retreat and local (on request: PCA-RRT and CAP-RRT, whatever --planners says,
+///   with and without one of our additions, kAblations below: SpaceJustin's world -x retreat
+///   chain, GraspMotionPlannerSettings::retreat_world_directions, and the goal trees' local
+///   sampling, GraspMotionPlannerSettings::goal_local_probability; per seed the run with it first,
+///   then the one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -20,6 +22,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -63,6 +66,22 @@ using Q = Arm::Configuration;
 using F = Hand::FingerJoints;
 using Clock = std::chrono::steady_clock;
 
+/// An ablation table: PCA-RRT and CAP-RRT with and without one of our additions to the thesis.
+struct Ablation {
+  std::string_view table;   ///< its --tables name
+  std::string_view suffix;  ///< planner-name suffix of the runs without the addition
+  std::string_view what;    ///< the addition, for the table's heading
+  void (*switch_off)(spacejustin::ProblemSettings&);
+};
+constexpr std::array<Ablation, 2> kAblations{{
+    {"retreat", "-no-world-retreat",
+     "the world -x retreat chain (`spacejustin::default_planner_settings()`)",
+     [](spacejustin::ProblemSettings& s) { s.planner.retreat_world_directions.clear(); }},
+    {"local", "-no-goal-local",
+     "the goal trees' local sampling (`GraspMotionPlannerSettings::goal_local_probability`)",
+     [](spacejustin::ProblemSettings& s) { s.planner.goal_local_probability = 0.0; }},
+}};
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -91,12 +110,12 @@ std::vector<std::string> split(const std::string& text) {
 }
 
 void usage() {
-  std::cerr
-      << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
-         "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
-         "                     [--tables main,phases,geometry,core,retreat] [--core-goals K]\n"
-         "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
-         "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";
+  std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
+               "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
+               "                     [--tables main,phases,geometry,core,retreat,local]\n"
+               "                     [--core-goals K]\n"
+               "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
+               "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";
 }
 
 bool has(const std::vector<std::string>& list, const std::string& item) {
@@ -139,7 +158,7 @@ Options parse(int argc, char** argv) {
     } else if (a == "--tables") {
       o.tables = split(value(i));
       for (const auto& t : o.tables)
-        if (!has({"main", "phases", "geometry", "core", "retreat"}, t))
+        if (!has({"main", "phases", "geometry", "core", "retreat", "local"}, t))
           throw std::runtime_error("unknown table '" + t + "'");
     } else if (a == "--core-goals") {
       o.core_goals = static_cast<std::size_t>(std::stoul(value(i)));
@@ -271,9 +290,6 @@ class Bench {
 
   const spacejustin::PlanningContext& context() const { return context_; }
 
-  /// The planner's suffix that drops the world retreat directions (table retreat).
-  static constexpr std::string_view kNoWorldRetreat = "-no-world-retreat";
-
   Record run_planner(const std::string& planner, SceneCell cell, GeometryDetail detail,
                      std::uint64_t seed) {
     Record r;
@@ -284,9 +300,10 @@ class Bench {
     for (const auto variant :
          {spacejustin::PlannerVariant::kPcaRrt, spacejustin::PlannerVariant::kCapRrt}) {
       const std::string ours(spacejustin::to_string(variant));
-      if (planner == ours) return run_ours(r, variant, true, cell, detail, seed);
-      if (planner == ours + std::string(kNoWorldRetreat))
-        return run_ours(r, variant, false, cell, detail, seed);
+      if (planner == ours) return run_ours(r, variant, nullptr, cell, detail, seed);
+      for (const Ablation& ablation : kAblations)
+        if (planner == ours + std::string(ablation.suffix))
+          return run_ours(r, variant, &ablation, cell, detail, seed);
     }
     if (planner == "grasp-rrt") return run_grasp_rrt(r, cell, detail, seed);
     return run_sequential(r, cell, detail, seed);
@@ -359,7 +376,8 @@ class Bench {
     s.load_capability_map = has(options_.planners, "cap-rrt") ||
                             has(options_.planners, "sequential-ompl") ||
                             has(options_.tables, "geometry") || has(options_.tables, "phases") ||
-                            has(options_.tables, "core") || has(options_.tables, "retreat");
+                            has(options_.tables, "core") || has(options_.tables, "retreat") ||
+                            has(options_.tables, "local");
     s.capability_map_progress = [](const CapabilityMapProgress& p) {
       std::cerr << "\rbuilding the capability map: phase " << static_cast<int>(p.phase) << " "
                 << p.done << "/" << p.total << " (" << std::fixed << std::setprecision(0)
@@ -377,13 +395,13 @@ class Bench {
     return ps;
   }
 
-  /// One PCA-RRT or CAP-RRT query; `world_retreat` false empties the settings'
-  /// retreat_world_directions (table retreat).
-  Record& run_ours(Record& r, spacejustin::PlannerVariant variant, bool world_retreat,
+  /// One PCA-RRT or CAP-RRT query; with `without` (an ablation table's runs), that addition
+  /// switched off.
+  Record& run_ours(Record& r, spacejustin::PlannerVariant variant, const Ablation* without,
                    SceneCell cell, GeometryDetail detail, std::uint64_t seed) {
     const auto t0 = Clock::now();
     spacejustin::ProblemSettings settings = problem_settings(variant, detail, seed);
-    if (!world_retreat) settings.planner.retreat_world_directions.clear();
+    if (without != nullptr) without->switch_off(settings);
     spacejustin::PlanningProblem problem(context_, cell, settings);
     const double setup = seconds_since(t0);
     const auto remaining = std::max(1e-3, options_.time_limit - setup);
@@ -644,15 +662,17 @@ std::string markdown(const Options& o, const std::vector<Record>& records,
     md << "\n";
   }
 
-  if (has(o.tables, "retreat")) {
-    md << "## Ablation: the world -x retreat chain (`spacejustin::default_planner_settings()`), "
-          "runs alternating seed by seed\n\n| cell | planner | with: median | success | without: "
+  for (const Ablation& ablation : kAblations) {
+    if (!has(o.tables, std::string(ablation.table))) continue;
+    const std::string table(ablation.table);
+    md << "## Ablation: " << ablation.what
+       << ", runs alternating seed by seed\n\n| cell | planner | with: median | success | without: "
           "median | success | with / without (medians) |\n|---|---|---|---|---|---|---|\n";
     for (const SceneCell& c : o.cells)
       for (const char* p : {"pca-rrt", "cap-rrt"}) {
-        const Summary with = summarize(select(records, "retreat", p, c.name()));
-        const Summary without = summarize(select(
-            records, "retreat", std::string(p) + std::string(Bench::kNoWorldRetreat), c.name()));
+        const Summary with = summarize(select(records, table, p, c.name()));
+        const Summary without = summarize(
+            select(records, table, std::string(p) + std::string(ablation.suffix), c.name()));
         if (with.runs == 0) continue;
         md << "| " << c.name() << " | " << p << " | "
            << (with.solved ? format_time(with.median) : "-") << " | " << with.solved << "/"
@@ -705,14 +725,16 @@ int main(int argc, char** argv) {
     std::vector<Record> records;
     const bool geometry = has(options.tables, "geometry");
     const bool core = has(options.tables, "core");
-    const bool retreat = has(options.tables, "retreat");
+    std::size_t ablation_runs = 0;
+    for (const Ablation& ablation : kAblations)
+      if (has(options.tables, std::string(ablation.table)))
+        ablation_runs += 4 * options.cells.size() * options.runs;
     const std::size_t main_total =
         has(options.tables, "main") || has(options.tables, "phases")
             ? options.cells.size() * options.planners.size() * options.runs
             : 0;
     const std::size_t total = main_total + (geometry ? 2 * options.runs : 0) +
-                              (core ? 2 * options.cells.size() * options.runs : 0) +
-                              (retreat ? 4 * options.cells.size() * options.runs : 0);
+                              (core ? 2 * options.cells.size() * options.runs : 0) + ablation_runs;
     std::size_t done = 0;
     auto progress = [&](const Record& r) {
       ++done;
@@ -741,12 +763,15 @@ int main(int argc, char** argv) {
       for (GeometryDetail d : {GeometryDetail::kSimple, GeometryDetail::kDetailed})
         for (int run = 0; run < options.runs; ++run)
           run_and_record("geometry", "cap-rrt", *SceneCell::parse("cupboard-free-can"), d, run);
-    if (retreat)  // with and without the world retreat chain, alternating seed by seed
+    for (const Ablation& ablation : kAblations) {  // with and without, alternating seed by seed
+      const std::string table(ablation.table);
+      if (!has(options.tables, table)) continue;
       for (const SceneCell& cell : options.cells)
         for (const std::string planner : {"pca-rrt", "cap-rrt"})
           for (int run = 0; run < options.runs; ++run)
-            for (const std::string& arm : {planner, planner + std::string(Bench::kNoWorldRetreat)})
-              run_and_record("retreat", arm, cell, GeometryDetail::kSimple, run);
+            for (const std::string& arm : {planner, planner + std::string(ablation.suffix)})
+              run_and_record(table.c_str(), arm, cell, GeometryDetail::kSimple, run);
+    }
     if (core)
       for (const SceneCell& cell : options.cells)
         bench.run_core(cell, records, [&] { progress(records.back()); });
