@@ -90,7 +90,7 @@ TEST(Random, GaussianInBoxHasItsCentreAndSpreadAndClampsTheTail) {
   const Eigen::Vector2d mean = sum / n;
   const Eigen::Vector2d variance = sum_sq / n - mean.cwiseProduct(mean);
   for (int k = 0; k < 2; ++k) {
-    EXPECT_NEAR(mean(k), centre(k), 0.01);  // 5 standard errors (sigma / sqrt n = 0.0015)
+    EXPECT_NEAR(mean(k), centre(k), 0.01);  // 6.7 standard errors (sigma / sqrt n = 0.0015)
     EXPECT_NEAR(std::sqrt(variance(k)), sigma, 0.01);
   }
   const double tail = 0.5 * std::erfc(1.0 / std::sqrt(2.0));

@@ -55,8 +55,8 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 // so only the hard runs pay for it. The most iterations a solved run needs is 222436 (CAP-RRT,
 // cupboard bottle with obstacles, seed 2; 5.1 s of planning on the 2-core CI machine with another
 // run on the other core; the thesis allowed 100 s per query). A failed run would cost the whole
-// budget, about 40 s. At 100000 iterations that cell solves 18 of 20 with CAP-RRT (4 of 20 before
-// the goal trees' local sampling), every other pair 20 of 20.
+// budget, about 23 s at that rate. At 100000 iterations that cell solves 18 of 20 with CAP-RRT
+// (4 of 20 before the goal trees' local sampling), every other pair 20 of 20.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }

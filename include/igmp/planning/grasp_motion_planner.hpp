@@ -92,10 +92,12 @@ struct GraspMotionPlannerSettings {
   /// nodes while the start tree grows to 10^4-10^5. Local steps let it work its way out. On
   /// SpaceJustin's two cupboard cells with obstacles (seeds 1-20, medians against uniform sampling
   /// only): CAP-RRT 0.56 s against 1.79 s (can) and 1.07 s against 4.36 s (bottle), PCA-RRT
-  /// 0.19 s against 3.00 s and 0.58 s against 0.76 s; no cell got slower (README, Status). The
-  /// values were chosen on seeds 1-10 of those cells among probabilities 0.5, 0.8, 1.0 and sigmas
-  /// 0.1, 0.2, 0.4. 0 restores the thesis' uniform sampling.
+  /// 0.19 s against 3.00 s and 0.58 s against 0.76 s; none of the 16 cell/variant pairs got
+  /// clearly slower (README, Status). The values were chosen on seeds 1-10 of those cells among
+  /// probabilities 0.5, 0.8, 1.0 and sigmas 0.1, 0.2, 0.4. 0 restores the thesis' uniform
+  /// sampling.
   double goal_local_probability = 0.5;
+  /// Standard deviation of the local samples per joint (rad, > 0); see goal_local_probability.
   double goal_local_sigma = 0.4;
   /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
   double min_icr_quality = 1.0;
