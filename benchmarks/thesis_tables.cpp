@@ -122,6 +122,12 @@ bool has(const std::vector<std::string>& list, const std::string& item) {
   return std::find(list.begin(), list.end(), item) != list.end();
 }
 
+/// True when `table` names one of kAblations.
+bool is_ablation_table(const std::string& table) {
+  return std::any_of(kAblations.begin(), kAblations.end(),
+                     [&](const Ablation& a) { return a.table == table; });
+}
+
 Options parse(int argc, char** argv) {
   Options o;
   for (const SceneCell& c : SceneCell::all()) o.cells.push_back(c);
@@ -158,7 +164,7 @@ Options parse(int argc, char** argv) {
     } else if (a == "--tables") {
       o.tables = split(value(i));
       for (const auto& t : o.tables)
-        if (!has({"main", "phases", "geometry", "core", "retreat", "local"}, t))
+        if (!has({"main", "phases", "geometry", "core"}, t) && !is_ablation_table(t))
           throw std::runtime_error("unknown table '" + t + "'");
     } else if (a == "--core-goals") {
       o.core_goals = static_cast<std::size_t>(std::stoul(value(i)));
@@ -373,11 +379,11 @@ class Bench {
 
   spacejustin::PlanningContext::Settings context_settings() const {
     spacejustin::PlanningContext::Settings s;
-    s.load_capability_map = has(options_.planners, "cap-rrt") ||
-                            has(options_.planners, "sequential-ompl") ||
-                            has(options_.tables, "geometry") || has(options_.tables, "phases") ||
-                            has(options_.tables, "core") || has(options_.tables, "retreat") ||
-                            has(options_.tables, "local");
+    s.load_capability_map =
+        has(options_.planners, "cap-rrt") || has(options_.planners, "sequential-ompl") ||
+        has(options_.tables, "geometry") || has(options_.tables, "phases") ||
+        has(options_.tables, "core") ||
+        std::any_of(options_.tables.begin(), options_.tables.end(), is_ablation_table);
     s.capability_map_progress = [](const CapabilityMapProgress& p) {
       std::cerr << "\rbuilding the capability map: phase " << static_cast<int>(p.phase) << " "
                 << p.done << "/" << p.total << " (" << std::fixed << std::setprecision(0)

@@ -528,8 +528,7 @@ class GraspMotionPlanner {
       const Settings& s = planner.settings_;
       if (s.goal_local_probability > 0.0 && uniform01(rng) < s.goal_local_probability) {
         const Configuration& centre = goal_tree.configuration(uniform_index(rng, goal_tree.size()));
-        return gaussian_in_box(rng, centre, s.goal_local_sigma, planner.arm_.lower_limits(),
-                               planner.arm_.upper_limits());
+        return gaussian_in_box(rng, centre, s.goal_local_sigma, core.lower(), core.upper());
       }
       return core.sample_uniform(rng);
     }
