@@ -663,6 +663,22 @@ TEST(SpaceJustinChecker, BadInputThrows) {
   Q beyond = robot.right_arm.home();
   beyond(0) = robot.right_arm.upper_limits()(0) + 0.1;
   EXPECT_FALSE(checker.is_valid(beyond));
+  // So is a motion to or from a state however far beyond them: no step count is formed from it.
+  Q far = robot.right_arm.home();
+  far(0) = 1e300;
+  EXPECT_FALSE(checker.is_valid_motion(robot.right_arm.home(), far));
+  EXPECT_FALSE(checker.is_valid_motion(far, robot.right_arm.home()));
+  // Between valid states, a resolution so fine that the segment needs more than 2^32 steps is an
+  // error naming the motion (before the guard: 5 * 10^10 state checks, hours of work).
+  SpaceJustinChecker::Settings fine;
+  fine.motion_resolution = 1e-12;
+  SpaceJustinChecker fine_checker(robot, scene, fine);
+  Q near = robot.right_arm.home();
+  near(6) += 0.05;
+  ASSERT_TRUE(fine_checker.is_valid(near));
+  EXPECT_EQ(igmp::test::thrown_argument(
+                [&] { (void)fine_checker.is_valid_motion(robot.right_arm.home(), near); }),
+            "motion");
   // Counters.
   checker.reset_statistics();
   for (int i = 0; i < 5; ++i) (void)checker.is_valid(robot.right_arm.home());

@@ -5,14 +5,18 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <thread>
+#include <vector>
 
 #include "igmp/core/error.hpp"
+#include "igmp/core/interpolation.hpp"
 #include "igmp/core/random.hpp"
 #include "igmp/core/status.hpp"
 #include "igmp/core/stop_condition.hpp"
 #include "igmp/core/timer.hpp"
 #include "igmp/core/types.hpp"
+#include "test_support/thrown_argument.hpp"
 
 namespace {
 
@@ -127,6 +131,67 @@ TEST(Validation, NamesTheArgument) {
     EXPECT_NE(std::string(e.what()).find("must be >= 0, got -0.25"), std::string::npos) << e.what();
   }
   EXPECT_THROW(igmp::require_size(Eigen::VectorXd(3), 7, "start"), igmp::InvalidArgumentError);
+}
+
+// ---- segment interpolation (core/interpolation.hpp) ------------------------------------------
+
+TEST(Interpolation, SegmentStepsBoundTheLargestJointStep) {
+  const Eigen::Vector2d a(0.0, 0.0);
+  EXPECT_EQ(igmp::segment_steps(a, a, 0.1), 1u);  // a point: one step, no interior
+  EXPECT_EQ(igmp::segment_steps(a, Eigen::Vector2d(0.3, -0.05), 0.1), 3u);
+  EXPECT_EQ(igmp::segment_steps(a, Eigen::Vector2d(-0.31, 0.0), 0.1), 4u);  // ceil(3.1)
+  // 2^32 steps is the most; one more and the segment is rejected, as is a non-finite one.
+  EXPECT_EQ(igmp::segment_steps(a, Eigen::Vector2d(4294967296.0, 0.0), 1.0), 4294967296u);
+  EXPECT_EQ(igmp::test::thrown_argument(
+                [&] { (void)igmp::segment_steps(a, Eigen::Vector2d(4294967297.0, 0.0), 1.0); }),
+            "motion");
+  EXPECT_EQ(igmp::test::thrown_argument(
+                [&] { (void)igmp::segment_steps(a, Eigen::Vector2d(1e300, 0.0), 1e-300); }),
+            "motion");
+  EXPECT_EQ(igmp::test::thrown_argument(
+                [&] { (void)igmp::segment_steps(a, Eigen::Vector2d(std::nan(""), 0.0), 0.1); }),
+            "motion");
+}
+
+// The oracle of bisection order, written from its definition: after level L of the halving
+// (2^L - 1 grid points), exactly the states floor(j * steps / 2^L), j = 1 .. 2^L - 1, other than 0,
+// have been visited, each once.
+TEST(Interpolation, VisitsEveryInteriorStateOnceInBisectionOrder) {
+  for (std::size_t steps : {0u, 1u, 2u, 3u, 5u, 8u, 10u, 17u, 31u, 64u, 100u, 1000u, 4097u}) {
+    std::vector<std::size_t> order;
+    EXPECT_TRUE(igmp::visit_coarse_to_fine(steps, [&](std::size_t i) {
+      order.push_back(i);
+      return true;
+    }));
+    const std::set<std::size_t> distinct(order.begin(), order.end());
+    ASSERT_EQ(order.size(), steps < 2 ? 0 : steps - 1) << steps;
+    ASSERT_EQ(distinct.size(), order.size()) << steps;
+    if (steps < 2) continue;
+    EXPECT_EQ(*distinct.begin(), 1u);
+    EXPECT_EQ(*distinct.rbegin(), steps - 1);
+    EXPECT_EQ(order.front(), steps / 2) << "the midpoint comes first";
+    std::size_t levels = 0;
+    while ((std::size_t{1} << levels) < steps) ++levels;
+    for (std::size_t level = 1; level <= levels; ++level) {
+      const std::size_t cells = std::size_t{1} << level;
+      std::set<std::size_t> expected;
+      for (std::size_t j = 1; j < cells; ++j)
+        if (j * steps / cells != 0) expected.insert(j * steps / cells);
+      const std::set<std::size_t> prefix(order.begin(),
+                                         order.begin() + static_cast<long>(expected.size()));
+      EXPECT_EQ(prefix, expected) << "steps " << steps << ", level " << level;
+    }
+  }
+}
+
+TEST(Interpolation, StopsAtTheFirstRejectedState) {
+  std::vector<std::size_t> order;
+  // 16 steps: 8, then 4 and 12, then 2, 6, 10, 14, ...; state 6 is the fifth visit.
+  EXPECT_FALSE(igmp::visit_coarse_to_fine(16, [&](std::size_t i) {
+    order.push_back(i);
+    return i != 6;
+  }));
+  EXPECT_EQ(order, (std::vector<std::size_t>{8, 4, 12, 2, 6}));
 }
 
 TEST(StopCondition, IterationLimitAndComposition) {

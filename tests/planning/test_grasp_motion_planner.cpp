@@ -31,13 +31,14 @@ constexpr int kSeeds = 20;
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
 // margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
 // main-axis rolls, goal trees extending toward local samples half of the time (probability 0.5,
-// sigma 0.4 rad), 1000000 iterations, the start the home posture (-95, 10, -110, -115, -10, 60, 0)
-// deg), minus one as a margin. Issue 5 asks for >= 19 of 20 on every cell: all 16 cell/variant
-// pairs solve 20 of 20, and every solved run passes the re-check. (From the earlier home, 10 cm
-// further forward, CAP-RRT solved the free cupboard can 19 of 20: seed 9's path clipped the
-// cupboard's left wall between two states 0.01 rad apart.) The counts are what the planner does
-// today, so a regression fails this test (the margin of one is applied where the test computes
-// `required`); cells measured at 0 would be reported as skipped, not asserted.
+// sigma 0.4 rad), up to 64 hand-pose draws per findGoal before the first goal, 1000000 iterations,
+// the start the home posture (-95, 10, -110, -115, -10, 60, 0) deg), minus one as a margin. Issue 5
+// asks for >= 19 of 20 on every cell: all 16 cell/variant pairs solve 20 of 20, and every solved
+// run passes the re-check. (From the earlier home, 10 cm further forward, CAP-RRT solved the free
+// cupboard can 19 of 20: seed 9's path clipped the cupboard's left wall between two states 0.01 rad
+// apart.) The counts are what the planner does today, so a regression fails this test (the margin
+// of one is applied where the test computes `required`); cells measured at 0 would be reported as
+// skipped, not asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
   static constexpr int kTable[8][2] = {{20, 20},   // tabletop-free-can
@@ -52,11 +53,11 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
 // smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
-// so only the hard runs pay for it. The most iterations a solved run needs is 222436 (CAP-RRT,
-// cupboard bottle with obstacles, seed 2; 5.1 s of planning on the 2-core CI machine with another
-// run on the other core; the thesis allowed 100 s per query). A failed run would cost the whole
-// budget, about 23 s at that rate. At 100000 iterations that cell solves 18 of 20 with CAP-RRT
-// (4 of 20 before the goal trees' local sampling), every other pair 20 of 20.
+// so only the hard runs pay for it. The most iterations a solved run needs is 40049 (PCA-RRT,
+// cupboard bottle with obstacles, seed 13; 3.2 s of planning on the 2-core CI machine with another
+// job on the other core; the thesis allowed 100 s per query); CAP-RRT's most is 38562 (the same
+// cell, seed 2; 222436 before first_goal_pose_draws, 404823 before the goal trees' local
+// sampling). A failed run would cost the whole budget, about 80 s at that rate.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
@@ -224,7 +225,8 @@ TEST(GraspMotionPlanner, SameSeedGivesTheIdenticalPath) {
 // The iteration limit counts Alg. 1's iterations only: a run solved in N iterations gives the same
 // path within a budget of exactly N as within a large one, also when N is below the 100 shortcut
 // attempts (post-processing keeps the deadline and cancel flags, not the iteration limit). The
-// run: CAP-RRT, tabletop can with obstacles, seed 6, solved in 12 iterations; without vertex
+// run: CAP-RRT with one hand-pose draw per findGoal (first_goal_pose_draws = 1, the setting it
+// was chosen with), tabletop can with obstacles, seed 6, solved in 12 iterations; without vertex
 // reduction the random shortcuts do all the shortening, so a shortcut phase cut at N attempts
 // returns another path (seen with a copy of the headers that hands shortcut_path the planner's
 // stop condition: 14 waypoints instead of 13). Of the runs solved in under 100 iterations on the
@@ -234,6 +236,7 @@ TEST(GraspMotionPlanner, SolvedRunIsTheSameInAnyLargerBudget) {
   sj::ProblemSettings settings;
   settings.variant = sj::PlannerVariant::kCapRrt;
   settings.planner.seed = 6;
+  settings.planner.first_goal_pose_draws = 1;
   settings.planner.shortcut_settings.vertex_reduction = false;
   const sj::SceneCell cell{sj::SceneKind::kTabletop, true, sj::ObjectKind::kSodaCan};
   sj::PlanningProblem large(context(), cell, settings);
@@ -318,6 +321,9 @@ TEST(GraspMotionPlanner, BadSettingsAreNamed) {
   bad = ok;
   bad.goal_local_sigma = 0.0;
   EXPECT_EQ(argument_of(bad), "settings.goal_local_sigma");
+  bad = ok;
+  bad.first_goal_pose_draws = 0;
+  EXPECT_EQ(argument_of(bad), "settings.first_goal_pose_draws");
   // The planner refuses them too, when solve() builds it, before any planning.
   sj::ProblemSettings problem_settings;
   problem_settings.planner.retreat_world_directions = {Eigen::Vector3d::Zero()};

@@ -99,6 +99,25 @@ struct GraspMotionPlannerSettings {
   double goal_local_probability = 0.5;
   /// Standard deviation of the local samples per joint (rad, > 0); see goal_local_probability.
   double goal_local_sigma = 0.4;
+  /// Before the first goal, how many hand poses one findGoal call (Alg. 2) may draw until one
+  /// passes the sampler's pose check (CAP-RRT's capability map, `reachable(T)` of Table 4.2; our
+  /// addition). 1 is the thesis: a rejected pose ends the call, and the iteration with it. On
+  /// SpaceJustin the map rejects 80-90 % of CAP-RRT's poses where goals are scarce, so before the
+  /// first goal most iterations did nothing but that cheap check while the 20 % share of start-tree
+  /// extensions (explore_probability) ran on: on the tabletop bottle with obstacles the first goal
+  /// came after a median of 5575 iterations, ~1100 of them start-tree extensions. With 64 draws
+  /// (all 64 rejected with probability ~10^-3 at a 90 % rejection rate) a call nearly always goes
+  /// on to IK, and the first goal came after 469. CAP-RRT, seeds 1-50 paired against 1,
+  /// median time per cell (README, Status): tabletop bottle with obstacles 140 -> 83 ms, cupboard
+  /// bottle with obstacles 748 -> 552 ms, tabletop can with obstacles 88 -> 78 ms, cupboard can
+  /// with obstacles 356 -> 292 ms (by geometric mean of the per-seed ratios 1.00); the four free
+  /// cells got 10-27 % slower by geometric mean (the smaller start tree at the first goal), all
+  /// still at most 52 ms by median. Summed over the 8 cells the mean time fell by 23 %. After the
+  /// first goal a call always draws once, as in the thesis: there the cheap rejections keep the
+  /// goal search from taking time from the connection (filtering the candidates by their pose once
+  /// per query, which has the same effect in every iteration, took the free cupboard can from 28 to
+  /// 100 ms; README, Status). A sampler without a pose check draws once.
+  std::size_t first_goal_pose_draws = 64;
   /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
   double min_icr_quality = 1.0;
   /// Roll rule of the hand pose (section 4.1.3).
@@ -158,6 +177,8 @@ struct GraspMotionPlannerSettings {
     if (object_main_axis.norm() < 1e-12)
       throw InvalidArgumentError("settings.object_main_axis", "is zero");
     if (closing_steps == 0) throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
+    if (first_goal_pose_draws == 0)
+      throw InvalidArgumentError("settings.first_goal_pose_draws", "must be >= 1");
     require_non_negative(retreat_distance, "settings.retreat_distance");
     for (std::size_t i = 0; i < retreat_world_directions.size(); ++i) {
       const std::string name = "settings.retreat_world_directions[" + std::to_string(i) + "]";
@@ -413,26 +434,33 @@ class GraspMotionPlanner {
     }
 
     std::optional<Goal> find_goal() {
-      ++stats().goal_attempts;
       PhaseTimers& timers = stats().phases;
-      const std::optional<Eigen::Vector3d> position = planner.sampler_.sample(rng);  // line 2
-      if (!position) {
-        ++stats().hand_samples_rejected;
-        return std::nullopt;
-      }
-      const Eigen::Isometry3d object_T_hand = planner.hand_pose(*position, rng);  // line 3
-      const Eigen::Isometry3d world_T_hand = planner.world_T_object_ * object_T_hand;
-      if constexpr (requires { planner.sampler_.pose_reachable(world_T_hand); }) {
-        bool reachable;
-        {
-          auto scope = timers.scope(Phase::kReachability);
-          reachable = planner.sampler_.pose_reachable(world_T_hand);
-        }
-        if (!reachable) {
-          ++stats().map_rejections;
-          planner.sampler_.feedback(false);
+      const std::size_t draws = goals.empty() ? planner.settings_.first_goal_pose_draws : 1;
+      Eigen::Isometry3d object_T_hand;
+      Eigen::Isometry3d world_T_hand;
+      for (std::size_t draw = 1;; ++draw) {
+        ++stats().goal_attempts;
+        const std::optional<Eigen::Vector3d> position = planner.sampler_.sample(rng);  // line 2
+        if (!position) {
+          ++stats().hand_samples_rejected;
           return std::nullopt;
         }
+        object_T_hand = planner.hand_pose(*position, rng);  // line 3
+        world_T_hand = planner.world_T_object_ * object_T_hand;
+        if constexpr (requires { planner.sampler_.pose_reachable(world_T_hand); }) {
+          bool reachable;
+          {
+            auto scope = timers.scope(Phase::kReachability);
+            reachable = planner.sampler_.pose_reachable(world_T_hand);
+          }
+          if (!reachable) {
+            ++stats().map_rejections;
+            planner.sampler_.feedback(false);
+            if (draw < draws) continue;
+            return std::nullopt;
+          }
+        }
+        break;
       }
       std::optional<Configuration> arm;
       {

@@ -23,8 +23,10 @@ struct ArmHandWaypoint {
 
 /// Counters and timers of one `solve` call.
 struct GraspPlanStatistics {
-  std::uint64_t iterations = 0;             ///< main-loop iterations of Alg. 1
-  std::uint64_t goal_attempts = 0;          ///< findGoal() calls (Alg. 2)
+  std::uint64_t iterations = 0;  ///< main-loop iterations of Alg. 1
+  /// Hand poses tried by findGoal() (Alg. 2 lines 2-3): one per call, except before the first
+  /// goal with Settings::first_goal_pose_draws > 1.
+  std::uint64_t goal_attempts = 0;
   std::uint64_t hand_samples_rejected = 0;  ///< samples the sampler had nothing for
   std::uint64_t map_rejections = 0;         ///< hand poses the capability map ruled out (CAP-RRT)
   std::uint64_t ik_calls = 0;

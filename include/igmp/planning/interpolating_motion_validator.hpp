@@ -3,28 +3,14 @@
 /// C-space is valid when states along it, no farther apart than a resolution, are valid.
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <string>
 
 #include "igmp/core/concepts.hpp"
+#include "igmp/core/interpolation.hpp"
 #include "igmp/core/types.hpp"
 
 namespace igmp {
-
-/// Number of equal steps that split the segment a -> b so that no joint moves more than
-/// `resolution` per step (at least 1). Throws InvalidArgumentError for a non-finite segment or one
-/// needing more than 2^32 steps.
-template <EigenVector Q>
-[[nodiscard]] std::size_t segment_steps(const Q& a, const Q& b, double resolution) {
-  const double ratio = std::ceil((b - a).cwiseAbs().maxCoeff() / resolution);
-  // Also rejects NaN; 2^32 steps would take hours of checks anyway.
-  if (!(ratio <= 4294967296.0))
-    throw InvalidArgumentError("motion", "segment needs " + std::to_string(ratio) +
-                                             " steps at resolution " + std::to_string(resolution));
-  return std::max<std::size_t>(1, static_cast<std::size_t>(ratio));
-}
 
 /// Checks the straight motion a -> b with a StateValidityChecker at a resolution (largest joint
 /// step, rad). Like OMPL's DiscreteMotionValidator it assumes `a` is valid (it is already in a
@@ -48,23 +34,12 @@ class InterpolatingMotionValidator {
     if (!check(b)) return false;
     const std::size_t steps = segment_steps(a, b, resolution_);
     if (steps < 2) return true;
-    // Bisection order without a queue: on a virtual grid of m = 2^k >= steps cells, visit the grid
-    // points level by level (m/2, then m/4 and 3m/4, ...) and map grid point g to state
-    // i = floor(g * steps / m). Each interior state is checked once, at the smallest g mapping
-    // to it (g = ceil(i * m / steps)), so the order is coarse to fine and nothing allocates.
-    std::size_t grid = 1;
-    while (grid < steps) grid *= 2;
     const Q delta = b - a;
     Q state = a;
-    for (std::size_t stride = grid / 2; stride >= 1; stride /= 2) {
-      for (std::size_t g = stride; g < grid; g += 2 * stride) {
-        const std::size_t i = g * steps / grid;
-        if (i == 0 || (i * grid + steps - 1) / steps != g) continue;
-        state = a + (static_cast<double>(i) / static_cast<double>(steps)) * delta;
-        if (!check(state)) return false;
-      }
-    }
-    return true;
+    return visit_coarse_to_fine(steps, [&](std::size_t i) {
+      state = a + (static_cast<double>(i) / static_cast<double>(steps)) * delta;
+      return check(state);
+    });
   }
 
   /// True when `q` is valid (counts as one state check).

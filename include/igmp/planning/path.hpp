@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "igmp/core/concepts.hpp"
+#include "igmp/core/interpolation.hpp"
 #include "igmp/core/types.hpp"
-#include "igmp/planning/interpolating_motion_validator.hpp"
 
 namespace igmp {
 

@@ -38,6 +38,7 @@
 
 #include "igmp/collision/fcl/detail/fcl_geometry.hpp"
 #include "igmp/core/error.hpp"
+#include "igmp/core/interpolation.hpp"
 #include "igmp/core/types.hpp"
 #include "igmp/models/spacejustin/collision_model.hpp"
 #include "igmp/models/spacejustin/robot.hpp"
@@ -144,26 +145,26 @@ class SpaceJustinChecker {
   /// True when every state on the straight segment a -> b, sampled so that no joint moves more
   /// than settings().motion_resolution between samples, is valid. Endpoints included: b first
   /// (a planner's new state, the likeliest to collide), then the interior in bisection order
-  /// (midpoint first, for an early exit), a last (usually a tree node, already valid).
+  /// (midpoint first, for an early exit; core/interpolation.hpp, as InterpolatingMotionValidator),
+  /// a last (usually a tree node, already valid). An endpoint beyond the joint limits is a verdict
+  /// (false), however far out. Throws InvalidArgumentError for a non-finite endpoint, and for a
+  /// segment between joint-limited states that needs more than 2^32 steps at the resolution.
   [[nodiscard]] bool is_valid_motion(const Configuration& a, const Configuration& b) {
     const Timer timer(statistics_);
     require_finite(a, "a");
     require_finite(b, "b");
     ++statistics_.motion_checks;
-    const double largest = (b - a).cwiseAbs().maxCoeff();
-    const auto steps =
-        static_cast<std::uint64_t>(std::max(1.0, std::ceil(largest / settings_.motion_resolution)));
     if (!check_state(b, ObjectContact::kForbidden)) return false;
-    // Interior indices 1..steps-1 level by level: odd multiples of step, step halving.
-    std::uint64_t level = 1;
-    while (level < steps) level <<= 1;
-    for (std::uint64_t stride = level >> 1; stride >= 1; stride >>= 1) {
-      for (std::uint64_t i = stride; i < steps; i += 2 * stride) {
-        const double t = static_cast<double>(i) / static_cast<double>(steps);
-        if (!check_state(a + t * (b - a), ObjectContact::kForbidden)) return false;
-      }
-    }
-    return a == b || check_state(a, ObjectContact::kForbidden);
+    // Both ends within the limits bound the step count by the joint ranges (the box is convex,
+    // so every interior state is within them too).
+    if (!robot_.right_arm.within_limits(a)) return false;
+    const std::size_t steps = segment_steps(a, b, settings_.motion_resolution);
+    const Configuration delta = b - a;
+    const bool interior_free = visit_coarse_to_fine(steps, [&](std::size_t i) {
+      const double t = static_cast<double>(i) / static_cast<double>(steps);
+      return check_state(a + t * delta, ObjectContact::kForbidden);
+    });
+    return interior_free && (a == b || check_state(a, ObjectContact::kForbidden));
   }
 
   /// Sets the finger joints used by is_valid / is_valid_motion (default: Hand::open_joints).
