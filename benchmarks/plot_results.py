@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Plots the time distributions of thesis_tables' CSV: one panel per scene cell, one box (with the
 individual runs as dots) per planner, log time axis; failed runs are drawn as crosses at the time
-limit row and counted in the label. Needs Debian's python3-matplotlib.
+limit row and counted in the label. Several CSV files are merged (the full protocol ran in
+pieces); a run that appears twice (same table, planner, cell, geometry and seed) is an error.
+Needs Debian's python3-matplotlib.
 
-usage: plot_results.py results.csv out.png [--table main]
+usage: plot_results.py results.csv [more.csv ...] out.png [--table main]
 """
 import argparse
 import csv
@@ -25,7 +27,7 @@ CELL_ORDER = ["tabletop-free-can", "tabletop-obstacles-can", "cupboard-free-can"
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("csv")
+    parser.add_argument("csv", nargs="+")
     parser.add_argument("png")
     parser.add_argument("--table", default="main", help="which table's rows to plot (main, core)")
     args = parser.parse_args()
@@ -33,20 +35,26 @@ def main():
     solved = defaultdict(list)   # (cell, planner) -> times of solved runs
     failed = defaultdict(int)
     longest = 0.0
-    with open(args.csv, newline="") as f:
-        for row in csv.DictReader(f):
-            if row["table"] != args.table or row["geometry"] not in ("simple", ""):
-                continue
-            key = (row["cell"], row["planner"])
-            t = float(row["seconds"])
-            longest = max(longest, t)
-            if row["solved"] == "1":
-                solved[key].append(t)
-            else:
-                failed[key] += 1
+    seen = {}  # (table, planner, cell, geometry, seed) -> file
+    for path in args.csv:
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                if row["table"] != args.table or row["geometry"] not in ("simple", ""):
+                    continue
+                run = (row["table"], row["planner"], row["cell"], row["geometry"], row["seed"])
+                if run in seen:
+                    sys.exit("run %s is in both %s and %s" % ("/".join(run), seen[run], path))
+                seen[run] = path
+                key = (row["cell"], row["planner"])
+                t = float(row["seconds"])
+                longest = max(longest, t)
+                if row["solved"] == "1":
+                    solved[key].append(t)
+                else:
+                    failed[key] += 1
     keys = set(solved) | set(failed)
     if not keys:
-        sys.exit("no rows for table '%s' in %s" % (args.table, args.csv))
+        sys.exit("no rows for table '%s' in %s" % (args.table, ", ".join(args.csv)))
     cells = [c for c in CELL_ORDER if any(k[0] == c for k in keys)]
     planners = [p for p in PLANNER_ORDER if any(k[1] == p for k in keys)]
 
