@@ -10,11 +10,13 @@
 ///        [--markdown FILE] [--seed-base N] [--tables LIST] [--core-goals K]
 ///   LIST is comma-separated; planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl; cells: the
 ///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (the default) and
-///   the ablations retreat and local (on request: PCA-RRT and CAP-RRT, whatever --planners says,
-///   with and without one of our additions, kAblations below: SpaceJustin's world -x retreat
-///   chain, GraspMotionPlannerSettings::retreat_world_directions, and the goal trees' local
-///   sampling, GraspMotionPlannerSettings::goal_local_probability; per seed the run with it first,
-///   then the one without).
+///   the ablations retreat, local and draws (on request: PCA-RRT and CAP-RRT, whatever --planners
+///   says, with and without one of our additions, kAblations below: SpaceJustin's world -x
+///   retreat chain, GraspMotionPlannerSettings::retreat_world_directions; the goal trees' local
+///   sampling, GraspMotionPlannerSettings::goal_local_probability; the hand-pose redraws before
+///   the first goal, GraspMotionPlannerSettings::first_goal_pose_draws, which only CAP-RRT's
+///   capability-map check uses, so PCA-RRT's two runs are the same; per seed the run with it
+///   first, then the one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -73,13 +75,17 @@ struct Ablation {
   std::string_view what;    ///< the addition, for the table's heading
   void (*switch_off)(spacejustin::ProblemSettings&);
 };
-constexpr std::array<Ablation, 2> kAblations{{
+constexpr std::array<Ablation, 3> kAblations{{
     {"retreat", "-no-world-retreat",
      "the world -x retreat chain (`spacejustin::default_planner_settings()`)",
      [](spacejustin::ProblemSettings& s) { s.planner.retreat_world_directions.clear(); }},
     {"local", "-no-goal-local",
      "the goal trees' local sampling (`GraspMotionPlannerSettings::goal_local_probability`)",
      [](spacejustin::ProblemSettings& s) { s.planner.goal_local_probability = 0.0; }},
+    {"draws", "-one-pose-draw",
+     "the hand-pose redraws before the first goal "
+     "(`GraspMotionPlannerSettings::first_goal_pose_draws`)",
+     [](spacejustin::ProblemSettings& s) { s.planner.first_goal_pose_draws = 1; }},
 }};
 
 double seconds_since(Clock::time_point t0) {
@@ -112,7 +118,7 @@ std::vector<std::string> split(const std::string& text) {
 void usage() {
   std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
                "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
-               "                     [--tables main,phases,geometry,core,retreat,local]\n"
+               "                     [--tables main,phases,geometry,core,retreat,local,draws]\n"
                "                     [--core-goals K]\n"
                "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
                "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";
