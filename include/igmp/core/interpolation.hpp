@@ -36,7 +36,9 @@ template <EigenVector Q>
 /// returned true (also for steps < 2, which have no interior). Allocates nothing: on a virtual
 /// grid of m = 2^k >= steps cells it walks the grid points level by level (m/2, then m/4 and 3m/4,
 /// ...) and maps grid point g to state i = floor(g * steps / m); each state is visited at the
-/// smallest g mapping to it, g = ceil(i * m / steps). `steps` must be at most 2^32 (as
+/// coarsest grid point mapping to it. The grid points mapping to one state form a run, so a
+/// point g of the level with stride s holds its state first unless a neighbour g - s or g + s
+/// (both on coarser levels) maps to the same state. `steps` must be at most 2^32 (as
 /// segment_steps guarantees), so that the products stay within 64 bits.
 template <class Visit>
 [[nodiscard]] bool visit_coarse_to_fine(std::size_t steps, Visit&& visit) {
@@ -46,7 +48,9 @@ template <class Visit>
   for (std::size_t stride = grid / 2; stride >= 1; stride /= 2) {
     for (std::size_t g = stride; g < grid; g += 2 * stride) {
       const std::size_t i = g * steps / grid;
-      if (i == 0 || (i * grid + steps - 1) / steps != g) continue;
+      const bool seen_coarser = (g - stride) * steps / grid == i ||
+                                (g + stride < grid && (g + stride) * steps / grid == i);
+      if (i == 0 || seen_coarser) continue;
       if (!visit(i)) return false;
     }
   }
