@@ -324,6 +324,10 @@ TEST(GraspMotionPlanner, BadSettingsAreNamed) {
   bad = ok;
   bad.first_goal_pose_draws = 0;
   EXPECT_EQ(argument_of(bad), "settings.first_goal_pose_draws");
+  bad.first_goal_pose_draws = igmp::GraspMotionPlannerSettings::kMaxFirstGoalPoseDraws + 1;
+  EXPECT_EQ(argument_of(bad), "settings.first_goal_pose_draws");
+  bad.first_goal_pose_draws = igmp::GraspMotionPlannerSettings::kMaxFirstGoalPoseDraws;
+  EXPECT_EQ(argument_of(bad), igmp::test::kNoThrow);
   // The planner refuses them too, when solve() builds it, before any planning.
   sj::ProblemSettings problem_settings;
   problem_settings.planner.retreat_world_directions = {Eigen::Vector3d::Zero()};

@@ -116,8 +116,11 @@ struct GraspMotionPlannerSettings {
   /// first goal a call always draws once, as in the thesis: there the cheap rejections keep the
   /// goal search from taking time from the connection (filtering the candidates by their pose once
   /// per query, which has the same effect in every iteration, took the free cupboard can from 28 to
-  /// 100 ms; README, Status). A sampler without a pose check draws once.
+  /// 100 ms; README, Status). A sampler without a pose check draws once. At most
+  /// kMaxFirstGoalPoseDraws: one call's draws run without a look at the stop condition, so the cap
+  /// bounds how late a deadline or cancel flag is seen (4096 map checks, a few milliseconds here).
   std::size_t first_goal_pose_draws = 64;
+  static constexpr std::size_t kMaxFirstGoalPoseDraws = 4096;
   /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
   double min_icr_quality = 1.0;
   /// Roll rule of the hand pose (section 4.1.3).
@@ -177,8 +180,10 @@ struct GraspMotionPlannerSettings {
     if (object_main_axis.norm() < 1e-12)
       throw InvalidArgumentError("settings.object_main_axis", "is zero");
     if (closing_steps == 0) throw InvalidArgumentError("settings.closing_steps", "must be >= 1");
-    if (first_goal_pose_draws == 0)
-      throw InvalidArgumentError("settings.first_goal_pose_draws", "must be >= 1");
+    if (first_goal_pose_draws == 0 || first_goal_pose_draws > kMaxFirstGoalPoseDraws)
+      throw InvalidArgumentError("settings.first_goal_pose_draws",
+                                 "must be in [1, " + std::to_string(kMaxFirstGoalPoseDraws) +
+                                     "], got " + std::to_string(first_goal_pose_draws));
     require_non_negative(retreat_distance, "settings.retreat_distance");
     for (std::size_t i = 0; i < retreat_world_directions.size(); ++i) {
       const std::string name = "settings.retreat_world_directions[" + std::to_string(i) + "]";
