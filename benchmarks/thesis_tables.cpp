@@ -522,9 +522,14 @@ class Bench {
     baselines::FingerSetChecker checker(problem.checker());
     auto sampler = make_cap_sampler(problem);
     const spacejustin::Robot& robot = context_.robot();
+    // The goals are the fixture of the motion-core table, not a measured subject: they stay the
+    // ones its committed results used (drawn before the open-hand test existed, which changes the
+    // random stream).
+    GraspMotionPlannerSettings search_settings = problem.settings().planner;
+    search_settings.hand_pose_precheck = false;
     baselines::GoalSearch search(robot.right_arm, context_.ik(), robot.hand, checker, *sampler,
                                  problem.evaluator(), problem.scene().world_T_object,
-                                 problem.settings().planner);
+                                 search_settings);
     const Q start = robot.right_arm.home();
     const std::vector<F> open = spacejustin::start_fingers(robot.hand);
     Rng rng(options_.seed_base);

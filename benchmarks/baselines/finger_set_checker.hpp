@@ -32,6 +32,9 @@ class FingerSetChecker {
   bool is_valid_grasp(const Configuration& q, std::span<const FingerJoints> fingers) {
     return checker_->is_valid_grasp(q, to_set(fingers));
   }
+  bool is_valid_hand_pose(const Eigen::Isometry3d& world_T_hand) {
+    return checker_->is_valid_hand_pose(world_T_hand);
+  }
   [[nodiscard]] fcl_backend::SpaceJustinChecker& fcl() noexcept { return *checker_; }
 
  private:

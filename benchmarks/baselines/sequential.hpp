@@ -6,8 +6,9 @@
 ///
 /// The grasp search (GoalSearch) is thesis Alg. 2 + the checks of Alg. 1 lines 10-15 done with
 /// exactly the components igmp's integrated planner uses (sampler, hand-pose rule, capability-map
-/// test when the sampler has one, IK seeded with the start, collision check of the open hand,
-/// GoalEvaluator, finger-closing check); only the motion planning differs.
+/// test when the sampler has one, the open-hand test before IK when the checker has one
+/// (GraspMotionPlannerSettings::hand_pose_precheck), IK seeded with the start, collision check of
+/// the open hand, GoalEvaluator, finger-closing check); only the motion planning differs.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +47,7 @@ struct GoalSearchStatistics {
   std::uint64_t attempts = 0;
   std::uint64_t sampler_empty = 0;
   std::uint64_t map_rejections = 0;
+  std::uint64_t hand_pose_rejections = 0;  ///< open hand in collision, before IK
   std::uint64_t ik_failures = 0;
   std::uint64_t collision_rejections = 0;
   std::uint64_t grasp_rejections = 0;
@@ -95,6 +97,21 @@ class GoalSearch {
         ++st.map_rejections;
         sampler_.feedback(false);
         return std::nullopt;
+      }
+    }
+    if constexpr (requires { checker_.is_valid_hand_pose(world_T_hand); }) {
+      if (settings_.hand_pose_precheck) {
+        bool hand_free;
+        {
+          auto scope = st.phases.scope(Phase::kCollision);
+          checker_.set_finger_joints(std::span<const F>(open));
+          hand_free = checker_.is_valid_hand_pose(world_T_hand);
+        }
+        if (!hand_free) {
+          ++st.hand_pose_rejections;
+          sampler_.feedback(false);
+          return std::nullopt;
+        }
       }
     }
     std::optional<Q> q;

@@ -94,6 +94,25 @@ class Oracle {
   // Verdict of is_valid (contact = kForbidden) or is_valid_grasp (kFingertipsAllowed).
   bool valid(const Q& q, const FingerSet& fingers, ObjectContact contact) const {
     if (!robot_.right_arm.within_limits(q)) return false;
+    return free(q, fingers, contact, false);
+  }
+
+  // Verdict of is_valid_hand_pose at the hand pose of q: the same pairs, restricted to those of
+  // a hand body (palm link or finger link) with anything but an arm link.
+  bool hand_valid(const Q& q, const FingerSet& fingers) const {
+    return free(q, fingers, ObjectContact::kForbidden, true);
+  }
+
+ private:
+  bool on_hand(int body) const {
+    if (body < 0) return false;
+    const auto& frame = model_.body(static_cast<std::size_t>(body)).frame;
+    return frame.chain == igmp::spacejustin::BodyChain::kRightFinger ||
+           (frame.chain == igmp::spacejustin::BodyChain::kRightArm &&
+            frame.index == igmp::spacejustin::Arm::kLinkCount - 1);
+  }
+
+  bool free(const Q& q, const FingerSet& fingers, ObjectContact contact, bool hand_only) const {
     const auto poses = igmp::spacejustin::body_poses(robot_, model_, q, fingers);
     auto world = [&](const OracleShape& s) {
       return s.body >= 0 ? poses[static_cast<std::size_t>(s.body)] * s.local : s.local;
@@ -101,9 +120,13 @@ class Oracle {
     for (std::size_t i = 0; i < shapes_.size(); ++i) {
       const OracleShape& a = shapes_[i];
       if (a.body < 0 || !model_.body(static_cast<std::size_t>(a.body)).moving()) continue;
+      if (hand_only && !on_hand(a.body)) continue;
       for (std::size_t j = 0; j < shapes_.size(); ++j) {
         const OracleShape& b = shapes_[j];
         if (i == j) continue;
+        if (hand_only && b.body >= 0 && model_.body(static_cast<std::size_t>(b.body)).moving() &&
+            !on_hand(b.body))
+          continue;
         if (b.body >= 0) {
           if (model_.allowed(static_cast<std::size_t>(a.body), static_cast<std::size_t>(b.body)))
             continue;
@@ -121,7 +144,6 @@ class Oracle {
     return true;
   }
 
- private:
   igmp::spacejustin::Robot robot_;
   igmp::spacejustin::CollisionModel model_;
   std::vector<OracleShape> shapes_;
@@ -180,6 +202,52 @@ TEST(SpaceJustinChecker, SimpleEqualsBruteForceOn1000Configurations) {
 
 TEST(SpaceJustinChecker, DetailedEqualsBruteForceOn1000Configurations) {
   expect_equal_to_oracle(GeometryDetail::kDetailed, 1000);
+}
+
+// is_valid_hand_pose is the hand's part of is_valid: equal to the oracle restricted to the hand's
+// bodies, and implied by is_valid with the planner's margins on (so a planner may drop a pose
+// that fails it before IK).
+TEST(SpaceJustinChecker, HandPoseCheckIsTheHandsPartOfTheStateCheck) {
+  const auto robot = igmp::spacejustin::make_robot();
+  const FingerSet open = igmp::spacejustin::open_fingers(robot.hand);
+  for (const SceneCell& cell :
+       {SceneCell{SceneKind::kTabletop, true, ObjectKind::kSodaCan},
+        SceneCell{SceneKind::kCupboard, true, ObjectKind::kShampooBottle}}) {
+    const auto scene = igmp::spacejustin::make_scene(cell);
+    SpaceJustinChecker checker(robot, scene);
+    const Oracle oracle(robot, scene, GeometryDetail::kSimple);
+    SpaceJustinChecker::Settings margins;
+    margins.object_padding = 0.005;
+    margins.hand_obstacle_padding = 0.002;
+    SpaceJustinChecker padded(robot, scene, margins);
+    igmp::Rng rng(20261217);
+    int hand_blocked = 0, arm_decides = 0, implied = 0;
+    for (int k = 0; k < 600; ++k) {
+      const Q q =
+          igmp::uniform_in_box(rng, robot.right_arm.lower_limits(), robot.right_arm.upper_limits());
+      const FingerSet fingers = k % 2 ? random_fingers(robot.hand, rng) : open;
+      checker.set_finger_joints(fingers);
+      const Eigen::Isometry3d world_T_hand = robot.right_arm.tool_pose(q);
+      const bool hand_free = checker.is_valid_hand_pose(world_T_hand);
+      ASSERT_EQ(hand_free, oracle.hand_valid(q, fingers)) << cell.name() << " sample " << k;
+      hand_blocked += !hand_free;
+      arm_decides += hand_free && !checker.is_valid(q);
+      if (k % 2 == 0 && padded.is_valid(q)) {
+        ++implied;
+        EXPECT_TRUE(padded.is_valid_hand_pose(world_T_hand)) << cell.name() << " sample " << k;
+      }
+    }
+    // Each verdict occurs, and the arm alone decides some states, so the hand check is neither
+    // always true nor the whole state check.
+    EXPECT_GT(hand_blocked, 30) << cell.name();
+    EXPECT_GT(arm_decides, 30) << cell.name();
+    EXPECT_GT(implied, 20) << cell.name();
+  }
+  SpaceJustinChecker checker(robot, igmp::spacejustin::make_scene(SceneCell::default_cell()));
+  Eigen::Isometry3d nan_pose = Eigen::Isometry3d::Identity();
+  nan_pose.translation().x() = std::nan("");
+  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)checker.is_valid_hand_pose(nan_pose); }),
+            "world_T_hand");
 }
 
 // ---- hand-made configurations ---------------------------------------------------------------

@@ -31,8 +31,9 @@ constexpr int kSeeds = 20;
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
 // margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
 // main-axis rolls, goal trees extending toward local samples half of the time (probability 0.5,
-// sigma 0.4 rad), up to 64 hand-pose draws per findGoal before the first goal, 1000000 iterations,
-// the start the home posture (-95, 10, -110, -115, -10, 60, 0) deg), minus one as a margin. Issue 5
+// sigma 0.4 rad), up to 64 hand-pose draws per findGoal before the first goal, the open hand
+// tested before IK, 1000000 iterations, the start the home posture (-95, 10, -110, -115, -10, 60,
+// 0) deg), minus one as a margin. Issue 5
 // asks for >= 19 of 20 on every cell: all 16 cell/variant pairs solve 20 of 20, and every solved
 // run passes the re-check. (From the earlier home, 10 cm further forward, CAP-RRT solved the free
 // cupboard can 19 of 20: seed 9's path clipped the cupboard's left wall between two states 0.01 rad
@@ -53,11 +54,12 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
 // smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
-// so only the hard runs pay for it. The most iterations a solved run needs is 40049 (PCA-RRT,
-// cupboard bottle with obstacles, seed 13; 3.2 s of planning on the 2-core CI machine with another
-// job on the other core; the thesis allowed 100 s per query); CAP-RRT's most is 38562 (the same
-// cell, seed 2; 222436 before first_goal_pose_draws, 404823 before the goal trees' local
-// sampling). A failed run would cost the whole budget, about 80 s at that rate.
+// so only the hard runs pay for it. The most iterations a solved run needs is 26185 (CAP-RRT,
+// cupboard bottle with obstacles, seed 9; 0.55 s of planning on the 2-core CI machine with another
+// job on the other core; the thesis allowed 100 s per query); PCA-RRT's most is 11900 (cupboard
+// can with obstacles, seed 12). Before the open-hand test before IK: 38562 and 40049; before
+// first_goal_pose_draws CAP-RRT needed 222436, before the goal trees' local sampling 404823. A
+// failed run would cost the whole budget, about 25 s at that rate.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
@@ -276,7 +278,11 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
   EXPECT_GE(s.goals_found, 1u);
   EXPECT_GE(s.goal_attempts, s.goals_found);
   EXPECT_GE(s.ik_calls, s.goals_found);
-  EXPECT_EQ(s.goal_attempts, s.hand_samples_rejected + s.map_rejections + s.ik_calls);
+  EXPECT_EQ(s.goal_attempts,
+            s.hand_samples_rejected + s.map_rejections + s.hand_pose_rejections + s.ik_calls);
+  // Every pose the map lets through gets the open-hand test before IK (hand_pose_precheck).
+  EXPECT_EQ(s.hand_pose_checks, s.hand_pose_rejections + s.ik_calls);
+  EXPECT_GT(s.hand_pose_rejections, 0u);
   EXPECT_EQ(s.ik_calls, s.ik_failures + s.collision_rejections + s.grasp_rejections +
                             s.closing_rejections + s.goals_found);
   // Every goal tries each retreat chain (approach axis + world directions) at least once and at
@@ -289,6 +295,49 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
   for (std::size_t p = 0; p < igmp::kPhaseCount; ++p)
     phases += s.phases.seconds(static_cast<igmp::Phase>(p));
   EXPECT_NEAR(phases, s.seconds_total, 1e-9 + 1e-6 * s.seconds_total);
+}
+
+// The redraws of findGoal (Settings::first_goal_pose_draws), iteration by iteration: a run within
+// k iterations is the first k iterations of any longer run (SolvedRunIsTheSameInAnyLargerBudget),
+// so the counters' differences between budgets k - 1 and k are what iteration k did. Before the
+// first goal an iteration draws until a pose passes the checks before IK (map, open hand) and
+// then calls IK once, or stops after first_goal_pose_draws rejections; after it, at most one draw.
+TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
+  sj::ProblemSettings settings;
+  settings.planner.first_goal_pose_draws = 16;
+  const sj::SceneCell cell{sj::SceneKind::kCupboard, false, sj::ObjectKind::kSodaCan};
+  sj::PlanningProblem problem(context(), cell, settings);
+  igmp::GraspPlanStatistics before;
+  int redrawn = 0, exhausted = 0, after_goal = 0;
+  for (std::uint64_t k = 1; k <= 600 && after_goal < 30; ++k) {
+    const auto result = problem.solve(igmp::StopCondition::iteration_limit(k));
+    const igmp::GraspPlanStatistics& now = result.statistics;
+    ASSERT_EQ(now.iterations, k);
+    const std::uint64_t draws = now.goal_attempts - before.goal_attempts;
+    const std::uint64_t ik = now.ik_calls - before.ik_calls;
+    const std::uint64_t rejected = (now.map_rejections - before.map_rejections) +
+                                   (now.hand_pose_rejections - before.hand_pose_rejections);
+    ASSERT_EQ(now.hand_samples_rejected, 0u);
+    ASSERT_EQ(draws, rejected + ik) << "iteration " << k;
+    ASSERT_LE(ik, 1u) << "iteration " << k;
+    if (before.goals_found == 0) {
+      ASSERT_LE(draws, settings.planner.first_goal_pose_draws) << "iteration " << k;
+      // Fewer draws than allowed only when the last one went on to IK.
+      if (draws > 0 && ik == 0) {
+        ASSERT_EQ(draws, settings.planner.first_goal_pose_draws) << "iteration " << k;
+      }
+      redrawn += draws > 1;
+      exhausted += draws == settings.planner.first_goal_pose_draws && ik == 0;
+    } else {
+      ASSERT_LE(draws, 1u) << "iteration " << k;
+      after_goal += draws == 1;
+    }
+    before = now;
+    if (result.solved()) break;
+  }
+  EXPECT_GT(redrawn, 0);      // the loop redraws
+  EXPECT_GT(exhausted, 0);    // and gives up after first_goal_pose_draws
+  EXPECT_EQ(after_goal, 30);  // goal search goes on after the first goal, one draw at a time
 }
 
 TEST(GraspMotionPlanner, BadSettingsAreNamed) {

@@ -121,6 +121,19 @@ struct GraspMotionPlannerSettings {
   /// bounds how late a deadline or cancel flag is seen (4096 map checks, a few milliseconds here).
   std::size_t first_goal_pose_draws = 64;
   static constexpr std::size_t kMaxFirstGoalPoseDraws = 4096;
+  /// Whether findGoal tests the open hand at the drawn pose before IK (our addition), when the
+  /// checker offers `is_valid_hand_pose(world_T_hand)`: the hand alone against the environment,
+  /// the object and itself, the hand's part of `is_valid`. A pose that fails it fails every arm
+  /// configuration that puts the hand there, so IK and the arm check are skipped, and before the
+  /// first goal the pose is redrawn like one the capability map rejects (first_goal_pose_draws).
+  /// The thesis solves IK first and then checks the whole robot (Alg. 2 line 4, Alg. 1 line 11);
+  /// up to the IK solver's tolerance on the hand pose, the same goals pass. On SpaceJustin 94 %
+  /// (CAP-RRT) and 97 % (PCA-RRT) of the poses that used to fail the collision check after IK
+  /// fail the hand alone, and the IK calls fell to a fifth. Seeds 1-30 per cell, paired against
+  /// the check off (README, Status): the geometric mean of the per-seed time ratios is 0.59-1.12
+  /// for CAP-RRT (1.12 on the free cupboard can, same median) and 0.13-0.80 for PCA-RRT; the
+  /// summed time fell by 26 % and 63 %. The sampler's feedback is false for such a pose, as it was.
+  bool hand_pose_precheck = true;
   /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
   double min_icr_quality = 1.0;
   /// Roll rule of the hand pose (section 4.1.3).
@@ -220,6 +233,12 @@ class TimedChecker {
     ++stats_.state_checks;
     return checker_.is_valid_grasp(q, fingers);
   }
+  /// Only for checkers that offer it (the planner asks the user's checker type).
+  bool is_valid_hand_pose(const Eigen::Isometry3d& world_T_hand) {
+    auto scope = timers_.scope(Phase::kCollision);
+    ++stats_.hand_pose_checks;
+    return checker_.is_valid_hand_pose(world_T_hand);
+  }
 
  private:
   Checker& checker_;
@@ -252,7 +271,9 @@ template <Hand H>
 ///
 /// Optional sampler capability, used through `if constexpr`: `pose_reachable(world_T_hand)`
 /// (CAP-RRT, section 4.1.2: "the computed transformation will be checked for reachability using
-/// the capability map, before computing the more expensive inverse kinematics").
+/// the capability map, before computing the more expensive inverse kinematics"). Optional checker
+/// capability: `is_valid_hand_pose(world_T_hand)`, the open hand alone at a pose (see
+/// Settings::hand_pose_precheck).
 ///
 /// The planner holds references to all components (they must outlive it) and is not thread-safe;
 /// run one planner (with its own checker, sampler and evaluator) per thread. Read-only components
@@ -460,6 +481,14 @@ class GraspMotionPlanner {
           }
           if (!reachable) {
             ++stats().map_rejections;
+            planner.sampler_.feedback(false);
+            if (draw < draws) continue;
+            return std::nullopt;
+          }
+        }
+        if constexpr (requires { planner.checker_.is_valid_hand_pose(world_T_hand); }) {
+          if (planner.settings_.hand_pose_precheck && !checker.is_valid_hand_pose(world_T_hand)) {
+            ++stats().hand_pose_rejections;
             planner.sampler_.feedback(false);
             if (draw < draws) continue;
             return std::nullopt;

@@ -29,6 +29,8 @@ struct GraspPlanStatistics {
   std::uint64_t goal_attempts = 0;
   std::uint64_t hand_samples_rejected = 0;  ///< samples the sampler had nothing for
   std::uint64_t map_rejections = 0;         ///< hand poses the capability map ruled out (CAP-RRT)
+  /// Hand poses whose open hand collides, found before IK (Settings::hand_pose_precheck).
+  std::uint64_t hand_pose_rejections = 0;
   std::uint64_t ik_calls = 0;
   std::uint64_t ik_failures = 0;
   std::uint64_t ik_calls_retreat = 0;      ///< IK calls of the goal trees' retreat chains
@@ -40,6 +42,7 @@ struct GraspPlanStatistics {
   std::size_t goal_tree_nodes = 0;      ///< nodes in all goal trees together
   std::uint64_t state_checks = 0;       ///< single-state validity checks
   std::uint64_t motion_checks = 0;      ///< motion-validator calls
+  std::uint64_t hand_pose_checks = 0;   ///< open-hand checks before IK (hand_pose_precheck)
   double best_icr_quality = 0.0;        ///< highest Q_ICR among the goals found
   double seconds_total = 0.0;           ///< wall time of solve()
   double seconds_to_first_goal = -1.0;  ///< -1 when no goal was found

@@ -217,6 +217,24 @@ class SpaceJustinChecker {
     return false;
   }
 
+  /// Whether the open hand, fingers at finger_joints(), is free at world_T_hand: it touches
+  /// neither the static world (with hand_obstacle_padding), nor the padded target object, nor
+  /// itself. This is the hand's part of is_valid, so is_valid(q) implies it for every q whose tool
+  /// pose is world_T_hand: a planner can drop a hand pose that fails it before solving IK for it.
+  /// Throws InvalidArgumentError for an invalid pose.
+  [[nodiscard]] bool is_valid_hand_pose(const Eigen::Isometry3d& world_T_hand) {
+    const Timer timer(statistics_);
+    require_valid_pose(world_T_hand, "world_T_hand");
+    ++statistics_.hand_checks;
+    place_hand(world_T_hand, fingers_);
+    if (hand_self_collision_) return false;
+    for (const std::size_t o : hand_objects_)
+      if (touches_static(o, ObjectContact::kForbidden) ||
+          touches_object(o, ObjectContact::kForbidden))
+        return false;
+    return true;
+  }
+
   /// Self-collision of the hand alone for `fingers`: finger-finger and finger-palm pairs outside
   /// the allowed-collision matrix (a finger's own phalanges and the palm-proximal joints are
   /// allowed). Independent of the hand pose.
