@@ -15,8 +15,9 @@
 ///   retreat chain, GraspMotionPlannerSettings::retreat_world_directions; the goal trees' local
 ///   sampling, GraspMotionPlannerSettings::goal_local_probability; the hand-pose redraws before
 ///   the first goal, GraspMotionPlannerSettings::first_goal_pose_draws, which only CAP-RRT's
-///   capability-map check uses, so PCA-RRT's two runs are the same; per seed the run with it
-///   first, then the one without).
+///   capability-map check uses, so PCA-RRT's two runs are the same; the open-hand test before
+///   IK, GraspMotionPlannerSettings::hand_pose_precheck; per seed the run with it first, then the
+///   one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -75,7 +76,7 @@ struct Ablation {
   std::string_view what;    ///< the addition, for the table's heading
   void (*switch_off)(spacejustin::ProblemSettings&);
 };
-constexpr std::array<Ablation, 3> kAblations{{
+constexpr std::array<Ablation, 4> kAblations{{
     {"retreat", "-no-world-retreat",
      "the world -x retreat chain (`spacejustin::default_planner_settings()`)",
      [](spacejustin::ProblemSettings& s) { s.planner.retreat_world_directions.clear(); }},
@@ -86,6 +87,9 @@ constexpr std::array<Ablation, 3> kAblations{{
      "the hand-pose redraws before the first goal "
      "(`GraspMotionPlannerSettings::first_goal_pose_draws`)",
      [](spacejustin::ProblemSettings& s) { s.planner.first_goal_pose_draws = 1; }},
+    {"hand", "-no-hand-check",
+     "the open-hand test before IK (`GraspMotionPlannerSettings::hand_pose_precheck`)",
+     [](spacejustin::ProblemSettings& s) { s.planner.hand_pose_precheck = false; }},
 }};
 
 double seconds_since(Clock::time_point t0) {
@@ -118,7 +122,8 @@ std::vector<std::string> split(const std::string& text) {
 void usage() {
   std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
                "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
-               "                     [--tables main,phases,geometry,core,retreat,local,draws]\n"
+               "                     [--tables main,phases,geometry,core,\n"
+               "                               retreat,local,draws,hand]\n"
                "                     [--core-goals K]\n"
                "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
                "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";
