@@ -14,10 +14,10 @@
 ///   says, with and without one of our additions, kAblations below: SpaceJustin's world -x
 ///   retreat chain, GraspMotionPlannerSettings::retreat_world_directions; the goal trees' local
 ///   sampling, GraspMotionPlannerSettings::goal_local_probability; the hand-pose redraws before
-///   the first goal, GraspMotionPlannerSettings::first_goal_pose_draws, which only CAP-RRT's
-///   capability-map check uses, so PCA-RRT's two runs are the same; the open-hand test before
-///   IK, GraspMotionPlannerSettings::hand_pose_precheck; per seed the run with it first, then the
-///   one without).
+///   the first goal, GraspMotionPlannerSettings::first_goal_pose_draws (a pose is redrawn when
+///   CAP-RRT's capability map or, for both variants, the open-hand test rejects it); the
+///   open-hand test before IK, GraspMotionPlannerSettings::hand_pose_precheck; per seed the run
+///   with it first, then the one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before

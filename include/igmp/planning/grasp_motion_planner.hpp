@@ -116,9 +116,11 @@ struct GraspMotionPlannerSettings {
   /// first goal a call always draws once, as in the thesis: there the cheap rejections keep the
   /// goal search from taking time from the connection (filtering the candidates by their pose once
   /// per query, which has the same effect in every iteration, took the free cupboard can from 28 to
-  /// 100 ms; README, Status). A sampler without a pose check draws once. At most
-  /// kMaxFirstGoalPoseDraws: one call's draws run without a look at the stop condition, so the cap
-  /// bounds how late a deadline or cancel flag is seen (4096 map checks, a few milliseconds here).
+  /// 100 ms; README, Status). The open-hand test (hand_pose_precheck) rejects poses before IK too,
+  /// so with it every sampler's poses are redrawn; without it and without a pose check, one draw.
+  /// At most kMaxFirstGoalPoseDraws: one call's draws run without a look at the stop condition, so
+  /// the cap bounds how late a deadline or cancel flag is seen (4096 map and open-hand checks, up
+  /// to ~15 ms here).
   std::size_t first_goal_pose_draws = 64;
   static constexpr std::size_t kMaxFirstGoalPoseDraws = 4096;
   /// Whether findGoal tests the open hand at the drawn pose before IK (our addition), when the
