@@ -10,9 +10,9 @@
 ///        [--markdown FILE] [--seed-base N] [--tables LIST] [--core-goals K]
 ///   LIST is comma-separated; planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl; cells: the
 ///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (the default) and
-///   the ablations retreat, local and draws (on request: PCA-RRT and CAP-RRT, whatever --planners
-///   says, with and without one of our additions, kAblations below: SpaceJustin's world -x
-///   retreat chain, GraspMotionPlannerSettings::retreat_world_directions; the goal trees' local
+///   the ablations retreat, local, draws and hand (on request: PCA-RRT and CAP-RRT, whatever
+///   --planners says, with and without one of our additions, kAblations below: SpaceJustin's world
+///   -x retreat chain, GraspMotionPlannerSettings::retreat_world_directions; the goal trees' local
 ///   sampling, GraspMotionPlannerSettings::goal_local_probability; the hand-pose redraws before
 ///   the first goal, GraspMotionPlannerSettings::first_goal_pose_draws (a pose is redrawn when
 ///   CAP-RRT's capability map or, for both variants, the open-hand test rejects it); the

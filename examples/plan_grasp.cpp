@@ -172,6 +172,8 @@ void write_json(const std::string& path, const Options& options, const sj::Plann
       << ", \"goal_attempts\": " << s.goal_attempts << ", \"goals_found\": " << s.goals_found
       << ", \"ik_calls\": " << s.ik_calls << ", \"ik_failures\": " << s.ik_failures
       << ", \"map_rejections\": " << s.map_rejections
+      << ", \"hand_pose_rejections\": " << s.hand_pose_rejections
+      << ", \"hand_pose_checks\": " << s.hand_pose_checks
       << ", \"collision_rejections\": " << s.collision_rejections
       << ", \"grasp_rejections\": " << s.grasp_rejections
       << ", \"closing_rejections\": " << s.closing_rejections

@@ -59,7 +59,7 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 // job on the other core; the thesis allowed 100 s per query); PCA-RRT's most is 11900 (cupboard
 // can with obstacles, seed 12). Before the open-hand test before IK: 38562 and 40049; before
 // first_goal_pose_draws CAP-RRT needed 222436, before the goal trees' local sampling 404823. A
-// failed run would cost the whole budget, about 25 s at that rate.
+// failed run would cost the whole budget, about 21 s at that rate.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
@@ -227,8 +227,9 @@ TEST(GraspMotionPlanner, SameSeedGivesTheIdenticalPath) {
 // The iteration limit counts Alg. 1's iterations only: a run solved in N iterations gives the same
 // path within a budget of exactly N as within a large one, also when N is below the 100 shortcut
 // attempts (post-processing keeps the deadline and cancel flags, not the iteration limit). The
-// run: CAP-RRT with one hand-pose draw per findGoal (first_goal_pose_draws = 1, the setting it
-// was chosen with), tabletop can with obstacles, seed 6, solved in 12 iterations; without vertex
+// run: CAP-RRT with one hand-pose draw per findGoal and no open-hand test before IK
+// (first_goal_pose_draws = 1, hand_pose_precheck = false: the settings it was chosen with),
+// tabletop can with obstacles, seed 6, solved in 12 iterations; without vertex
 // reduction the random shortcuts do all the shortening, so a shortcut phase cut at N attempts
 // returns another path (seen with a copy of the headers that hands shortcut_path the planner's
 // stop condition: 14 waypoints instead of 13). Of the runs solved in under 100 iterations on the
@@ -239,6 +240,7 @@ TEST(GraspMotionPlanner, SolvedRunIsTheSameInAnyLargerBudget) {
   settings.variant = sj::PlannerVariant::kCapRrt;
   settings.planner.seed = 6;
   settings.planner.first_goal_pose_draws = 1;
+  settings.planner.hand_pose_precheck = false;
   settings.planner.shortcut_settings.vertex_reduction = false;
   const sj::SceneCell cell{sj::SceneKind::kTabletop, true, sj::ObjectKind::kSodaCan};
   sj::PlanningProblem large(context(), cell, settings);
@@ -302,6 +304,8 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
 // so the counters' differences between budgets k - 1 and k are what iteration k did. Before the
 // first goal an iteration draws until a pose passes the checks before IK (map, open hand) and
 // then calls IK once, or stops after first_goal_pose_draws rejections; after it, at most one draw.
+// One problem serves every budget: CAP-RRT's sampler keeps no state between solves at its default
+// failure_weight_factor of 1 (a PCA sampler would carry its region over).
 TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
   sj::ProblemSettings settings;
   settings.planner.first_goal_pose_draws = 16;
@@ -309,6 +313,7 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
   sj::PlanningProblem problem(context(), cell, settings);
   igmp::GraspPlanStatistics before;
   int redrawn = 0, exhausted = 0, after_goal = 0;
+  std::uint64_t hand_rejected_before_goal = 0;
   for (std::uint64_t k = 1; k <= 600 && after_goal < 30; ++k) {
     const auto result = problem.solve(igmp::StopCondition::iteration_limit(k));
     const igmp::GraspPlanStatistics& now = result.statistics;
@@ -327,6 +332,7 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
         ASSERT_EQ(draws, settings.planner.first_goal_pose_draws) << "iteration " << k;
       }
       redrawn += draws > 1;
+      hand_rejected_before_goal += now.hand_pose_rejections - before.hand_pose_rejections;
       exhausted += draws == settings.planner.first_goal_pose_draws && ik == 0;
     } else {
       ASSERT_LE(draws, 1u) << "iteration " << k;
@@ -335,8 +341,9 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
     before = now;
     if (result.solved()) break;
   }
-  EXPECT_GT(redrawn, 0);      // the loop redraws
-  EXPECT_GT(exhausted, 0);    // and gives up after first_goal_pose_draws
+  EXPECT_GT(redrawn, 0);                     // the loop redraws
+  EXPECT_GT(exhausted, 0);                   // and gives up after first_goal_pose_draws
+  EXPECT_GT(hand_rejected_before_goal, 0u);  // the open-hand test's rejections are redrawn too
   EXPECT_EQ(after_goal, 30);  // goal search goes on after the first goal, one draw at a time
 }
 

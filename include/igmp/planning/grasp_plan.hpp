@@ -33,11 +33,13 @@ struct GraspPlanStatistics {
   std::uint64_t hand_pose_rejections = 0;
   std::uint64_t ik_calls = 0;
   std::uint64_t ik_failures = 0;
-  std::uint64_t ik_calls_retreat = 0;      ///< IK calls of the goal trees' retreat chains
-  std::uint64_t collision_rejections = 0;  ///< IK solutions with the open hand in collision
-  std::uint64_t grasp_rejections = 0;      ///< collision-free poses without a valid grasp (Alg. 3)
-  std::uint64_t closing_rejections = 0;    ///< valid grasps whose finger closing motion collides
-  std::size_t goals_found = 0;             ///< goal trees started (one per valid goal)
+  std::uint64_t ik_calls_retreat = 0;  ///< IK calls of the goal trees' retreat chains
+  /// IK solutions in collision (with hand_pose_precheck, mostly the arm: the hand alone was
+  /// tested before IK).
+  std::uint64_t collision_rejections = 0;
+  std::uint64_t grasp_rejections = 0;    ///< collision-free poses without a valid grasp (Alg. 3)
+  std::uint64_t closing_rejections = 0;  ///< valid grasps whose finger closing motion collides
+  std::size_t goals_found = 0;           ///< goal trees started (one per valid goal)
   std::size_t start_tree_size = 0;
   std::size_t goal_tree_nodes = 0;      ///< nodes in all goal trees together
   std::uint64_t state_checks = 0;       ///< single-state validity checks
