@@ -197,9 +197,7 @@ class SpaceJustinChecker {
     validate_fingers(fingers, "fingers");
     ++statistics_.hand_checks;
     place_hand(world_T_hand, fingers);
-    for (const std::size_t o : hand_objects_)
-      if (touches_object(o, contact)) return true;
-    return false;
+    return placed_hand_touches(HandTargets::kObject, contact);
   }
 
   /// Whether the hand at world_T_hand with `fingers` touches the static world (obstacles and the
@@ -212,9 +210,7 @@ class SpaceJustinChecker {
     validate_fingers(fingers, "fingers");
     ++statistics_.hand_checks;
     place_hand(world_T_hand, fingers);
-    for (const std::size_t o : hand_objects_)
-      if (touches_static(o, ObjectContact::kForbidden)) return true;
-    return false;
+    return placed_hand_touches(HandTargets::kEnvironment, ObjectContact::kForbidden);
   }
 
   /// Whether the open hand, fingers at finger_joints(), is free at world_T_hand: it touches
@@ -227,12 +223,8 @@ class SpaceJustinChecker {
     require_valid_pose(world_T_hand, "world_T_hand");
     ++statistics_.hand_checks;
     place_hand(world_T_hand, fingers_);
-    if (hand_self_collision_) return false;
-    for (const std::size_t o : hand_objects_)
-      if (touches_static(o, ObjectContact::kForbidden) ||
-          touches_object(o, ObjectContact::kForbidden))
-        return false;
-    return true;
+    return !hand_self_collision_ &&
+           !placed_hand_touches(HandTargets::kEnvironmentAndObject, ObjectContact::kForbidden);
   }
 
   /// Self-collision of the hand alone for `fingers`: finger-finger and finger-palm pairs outside
@@ -514,6 +506,22 @@ class SpaceJustinChecker {
     (margin ? hand_static_tree_ : static_tree_)
         ->collide(objects_[o].get(), &query_, &broad_phase_callback);
     return query_.collided;
+  }
+
+  /// What placed_hand_touches() tests the hand against.
+  enum class HandTargets { kEnvironment, kObject, kEnvironmentAndObject };
+
+  /// Whether a body of the hand, as last placed, touches the static world (with the hand margin)
+  /// or the target object (`contact` decides which bodies count there), as `targets` asks; each
+  /// body is tested against both before the next one.
+  [[nodiscard]] bool placed_hand_touches(HandTargets targets, ObjectContact contact) {
+    const bool environment = targets != HandTargets::kObject;
+    const bool object = targets != HandTargets::kEnvironment;
+    for (const std::size_t o : hand_objects_)
+      if ((environment && touches_static(o, ObjectContact::kForbidden)) ||
+          (object && touches_object(o, contact)))
+        return true;
+    return false;
   }
 
   [[nodiscard]] bool touches_object(std::size_t o, ObjectContact contact) {

@@ -25,6 +25,7 @@
 #include "igmp/sampling/capability_filter.hpp"
 #include "igmp/sampling/capability_map.hpp"
 #include "igmp/sampling/capability_map_io.hpp"
+#include "igmp/sampling/superellipsoid_region.hpp"
 
 namespace igmp::spacejustin {
 
@@ -114,32 +115,20 @@ struct CapabilityMapCacheResult {
 
 /// The partial hollow box of section 4.1.2 for the DLR-HIT II hand on SpaceJustin's hand frame
 /// (whose origin is at the wrist, hand.hpp). Standoffs are measured along the approach axis from
-/// the hand origin: inner_margin = the nearest finger base (the front of the palm, which must stay
-/// off the object), outer_margin = the farthest any fingertip reaches over its joint range. [E]
+/// the hand origin, as PCA-RRT's superellipsoid shell measures them (hand_standoff(), 9 values per
+/// finger joint), so both variants search the same shell: inner_margin = the nearest finger base
+/// (the front of the palm, which must stay off the object), outer_margin = the farthest any
+/// fingertip reaches over its joint range (kept at least one resolution beyond the inner). [E]
 /// This is our reading of "outer from the hand, inner from the finger length" for a wrist-origin
 /// hand frame; the object box is the object's bounding box in its own frame, z up.
 [[nodiscard]] inline HollowBoxSettings hollow_box_settings(const Hand& hand,
                                                            const Eigen::AlignedBox3d& object_box,
                                                            double resolution = 0.01) {
-  const Eigen::Vector3d approach = hand.approach_axis();
-  double nearest_base = 1e9, farthest_tip = -1e9;
-  for (std::size_t i = 0; i < hand.finger_count(); ++i) {
-    const Eigen::Isometry3d hand_T_base = hand.finger_base(i);
-    nearest_base = std::min(nearest_base, hand_T_base.translation().dot(approach));
-    const Hand::FingerJoints lo = hand.finger_lower_limits(i), hi = hand.finger_upper_limits(i);
-    for (int a = 0; a <= 4; ++a)
-      for (int b = 0; b <= 8; ++b)
-        for (int c = 0; c <= 8; ++c) {
-          const Hand::FingerJoints j(lo(0) + (hi(0) - lo(0)) * a / 4.0,
-                                     lo(1) + (hi(1) - lo(1)) * b / 8.0,
-                                     lo(2) + (hi(2) - lo(2)) * c / 8.0);
-          farthest_tip = std::max(farthest_tip, (hand_T_base * hand.fingertip(i, j)).dot(approach));
-        }
-  }
+  const HandStandoff standoff = hand_standoff(hand);
   HollowBoxSettings region;
   region.object_box = object_box;
-  region.inner_margin = std::max(0.0, nearest_base);
-  region.outer_margin = std::max(region.inner_margin + resolution, farthest_tip);
+  region.inner_margin = standoff.min;
+  region.outer_margin = std::max(region.inner_margin + resolution, standoff.max);
   region.resolution = resolution;
   region.open_side = OpenSide::kMinusZ;
   return region;
