@@ -54,12 +54,13 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
 // smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
-// so only the hard runs pay for it. The most iterations a solved run needs is 26185 (CAP-RRT,
-// cupboard bottle with obstacles, seed 9; 0.55 s of planning on the 2-core CI machine with another
-// job on the other core; the thesis allowed 100 s per query); PCA-RRT's most is 11900 (cupboard
-// can with obstacles, seed 12). Before the open-hand test before IK: 38562 and 40049; before
+// so only the hard runs pay for it. The most iterations a solved run needs is 20715 (CAP-RRT,
+// cupboard bottle with obstacles, seed 8; 0.56 s of planning on the 2-core CI machine with another
+// job on the other core; the thesis allowed 100 s per query); PCA-RRT's most is 12655 (cupboard
+// can with obstacles, seed 17). Before the local samples around the goal trees' newest nodes:
+// 26185 and 11900; before the open-hand test before IK: 38562 and 40049; before
 // first_goal_pose_draws CAP-RRT needed 222436, before the goal trees' local sampling 404823. A
-// failed run would cost the whole budget, about 21 s at that rate.
+// failed run would cost the whole budget, about 27 s at that rate.
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
@@ -347,6 +348,31 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
   EXPECT_EQ(after_goal, 30);  // goal search goes on after the first goal, one draw at a time
 }
 
+// The goal trees' local samples are drawn around the newest nodes: the window is the smallest
+// count that covers the fraction of the tree, never empty, never more than the tree, and the
+// whole tree at fraction 1 (the draw is then the one of every node alike, as before the window).
+TEST(GraspMotionPlanner, NewestNodeWindowIsTheSmallestCoveringCount) {
+  for (const double fraction : {1e-6, 0.07, 0.1, 0.14, 0.25, 0.5, 0.999, 1.0}) {
+    for (std::size_t n = 1; n <= 300; ++n) {
+      const std::size_t k = igmp::detail::newest_node_count(n, fraction);
+      ASSERT_GE(k, 1u) << n << " " << fraction;
+      ASSERT_LE(k, n) << n << " " << fraction;
+      // Covers the fraction: k >= fraction * n, i.e. k * 1e6 >= fraction * 1e6 * n in integers.
+      const auto scaled = static_cast<std::uint64_t>(std::llround(fraction * 1e6));
+      ASSERT_GE(k * 1000000u, scaled * n) << n << " " << fraction;
+      // Smallest such count (k - 1 would not cover it), unless the floor of 1 decides.
+      if (k > 1) {
+        ASSERT_LT((k - 1) * 1000000u, scaled * n) << n << " " << fraction;
+      }
+    }
+  }
+  EXPECT_EQ(igmp::detail::newest_node_count(1000, 1.0), 1000u);
+  EXPECT_EQ(igmp::detail::newest_node_count(1000, 0.25), 250u);
+  EXPECT_EQ(igmp::detail::newest_node_count(1001, 0.25), 251u);
+  EXPECT_EQ(igmp::detail::newest_node_count(3, 0.25), 1u);
+  EXPECT_EQ(igmp::detail::newest_node_count(100, 0.07), 7u);  // 0.07 * 100 is 7.000000000000001
+}
+
 TEST(GraspMotionPlanner, BadSettingsAreNamed) {
   auto argument_of = [](const igmp::GraspMotionPlannerSettings& settings) {
     return igmp::test::thrown_argument([&] { settings.validate(); });
@@ -377,6 +403,12 @@ TEST(GraspMotionPlanner, BadSettingsAreNamed) {
   bad = ok;
   bad.goal_local_sigma = 0.0;
   EXPECT_EQ(argument_of(bad), "settings.goal_local_sigma");
+  for (const double fraction : {0.0, -0.25, 1.0 + 1e-9, std::numeric_limits<double>::quiet_NaN(),
+                                std::numeric_limits<double>::infinity()}) {
+    bad = ok;
+    bad.goal_local_recent_fraction = fraction;
+    EXPECT_EQ(argument_of(bad), "settings.goal_local_recent_fraction") << fraction;
+  }
   bad = ok;
   bad.first_goal_pose_draws = 0;
   EXPECT_EQ(argument_of(bad), "settings.first_goal_pose_draws");

@@ -99,6 +99,18 @@ struct GraspMotionPlannerSettings {
   double goal_local_probability = 0.5;
   /// Standard deviation of the local samples per joint (rad, > 0); see goal_local_probability.
   double goal_local_sigma = 0.4;
+  /// Which nodes a local sample is drawn around (our addition, in (0, 1]): one chosen uniformly
+  /// among the newest ceil(fraction x n) of the goal tree's n nodes; 1 draws among all of them
+  /// (session 8's choice). A tree grown from a grasp in a pocket of the free space has most of its
+  /// nodes in the pocket, where nearly every step collides; its newest nodes are the ones that got
+  /// furthest out, so sampling around them pushes the tree outward instead of refilling the
+  /// pocket (in the spirit of the frontier bias of expansive-space trees). On SpaceJustin, seeds
+  /// 1-30 per cell, each seed run with 1 and with 0.25 in one process (README, Status): CAP-RRT
+  /// 0.66 (can) and 0.70 (bottle) by geometric mean of the per-seed time ratios in the cupboard
+  /// with obstacles, PCA-RRT 0.64 on the free cupboard can and 0.85 on the cupboard can with
+  /// obstacles, 0.89-1.09 on the other 11 cell/variant pairs; summed time 0.81. 0.1 gave the same
+  /// on the two cupboard cells with obstacles (0.73 and 0.68), 0.5 less (0.77 and 0.78).
+  double goal_local_recent_fraction = 0.25;
   /// Before the first goal, how many hand poses one findGoal call (Alg. 2) may draw until one
   /// passes the sampler's pose check (CAP-RRT's capability map, `reachable(T)` of Table 4.2; our
   /// addition). 1 is the thesis: a rejected pose ends the call, and the iteration with it. On
@@ -190,6 +202,11 @@ struct GraspMotionPlannerSettings {
     require_positive(range, "settings.range");
     probability(goal_local_probability, "settings.goal_local_probability");
     require_positive(goal_local_sigma, "settings.goal_local_sigma");
+    require_finite(goal_local_recent_fraction, "settings.goal_local_recent_fraction");
+    if (!(goal_local_recent_fraction > 0.0 && goal_local_recent_fraction <= 1.0))
+      throw InvalidArgumentError(
+          "settings.goal_local_recent_fraction",
+          "must be in (0, 1], got " + std::to_string(goal_local_recent_fraction));
     require_non_negative(min_icr_quality, "settings.min_icr_quality");
     require_finite(object_main_axis, "settings.object_main_axis");
     if (object_main_axis.norm() < 1e-12)
@@ -213,6 +230,15 @@ struct GraspMotionPlannerSettings {
 };
 
 namespace detail {
+
+/// How many of a tree's `n` nodes (n >= 1) count as its newest for the goal trees' local sampling
+/// (Settings::goal_local_recent_fraction, in (0, 1]): fraction x n rounded up, at least 1, at most
+/// n. A product within 1e-9 above an integer counts as that integer (0.07 x 100 is 7, not the
+/// 8 that rounding the double product 7.000000000000001 up would give).
+[[nodiscard]] inline std::size_t newest_node_count(std::size_t n, double fraction) {
+  const double count = std::ceil(fraction * static_cast<double>(n) - 1e-9);
+  return std::clamp<std::size_t>(static_cast<std::size_t>(count), 1, n);
+}
 
 /// Forwards validity queries to the user's checker and books their time as the collision phase.
 template <class Checker, class Q, class F>
@@ -586,12 +612,16 @@ class GraspMotionPlanner {
       return extend_start ? std::pair{step.node, joined.node} : std::pair{joined.node, step.node};
     }
 
-    /// The target of a goal tree's extension: around one of its nodes with probability
-    /// Settings::goal_local_probability, else uniform in the joint limits.
+    /// The target of a goal tree's extension: with probability Settings::goal_local_probability
+    /// around one of its newest nodes (Settings::goal_local_recent_fraction), else uniform in the
+    /// joint limits.
     Configuration goal_tree_sample(const TreeType& goal_tree) {
       const Settings& s = planner.settings_;
       if (s.goal_local_probability > 0.0 && uniform01(rng) < s.goal_local_probability) {
-        const Configuration& centre = goal_tree.configuration(uniform_index(rng, goal_tree.size()));
+        const std::size_t n = goal_tree.size();
+        const std::size_t newest = detail::newest_node_count(n, s.goal_local_recent_fraction);
+        const Configuration& centre =
+            goal_tree.configuration(n - newest + uniform_index(rng, newest));
         return gaussian_in_box(rng, centre, s.goal_local_sigma, core.lower(), core.upper());
       }
       return core.sample_uniform(rng);
