@@ -7,6 +7,7 @@
 #include "planning/spacejustin_test_context.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -31,15 +32,15 @@ constexpr int kSeeds = 20;
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
 // margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
 // main-axis rolls, goal trees extending toward local samples half of the time (probability 0.5,
-// sigma 0.4 rad), up to 64 hand-pose draws per findGoal before the first goal, the open hand
-// tested before IK, 1000000 iterations, the start the home posture (-95, 10, -110, -115, -10, 60,
-// 0) deg), minus one as a margin. Issue 5
-// asks for >= 19 of 20 on every cell: all 16 cell/variant pairs solve 20 of 20, and every solved
-// run passes the re-check. (From the earlier home, 10 cm further forward, CAP-RRT solved the free
-// cupboard can 19 of 20: seed 9's path clipped the cupboard's left wall between two states 0.01 rad
-// apart.) The counts are what the planner does today, so a regression fails this test (the margin
-// of one is applied where the test computes `required`); cells measured at 0 would be reported as
-// skipped, not asserted.
+// sigma 0.4 rad, around their newest quarter of nodes), up to 64 hand-pose draws per findGoal
+// before the first goal, the open hand tested before IK, 1000000 iterations, the start the home
+// posture (-95, 10, -110, -115, -10, 60, 0) deg), minus one as a margin. Issue 5 asks for >= 19 of
+// 20 on every cell: all 16 cell/variant pairs solve 20 of 20, and every solved run passes the
+// re-check. (From the earlier home, 10 cm further forward, CAP-RRT solved the free cupboard can 19
+// of 20: seed 9's path clipped the cupboard's left wall between two states 0.01 rad apart.) The
+// counts are what the planner does today, so a regression fails this test (the margin of one is
+// applied where the test computes `required`); cells measured at 0 would be reported as skipped,
+// not asserted.
 int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
   //                                  cap  pca      cell
   static constexpr int kTable[8][2] = {{20, 20},   // tabletop-free-can
@@ -352,17 +353,18 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
 // count that covers the fraction of the tree, never empty, never more than the tree, and the
 // whole tree at fraction 1 (the draw is then the one of every node alike, as before the window).
 TEST(GraspMotionPlanner, NewestNodeWindowIsTheSmallestCoveringCount) {
-  for (const double fraction : {1e-6, 0.07, 0.1, 0.14, 0.25, 0.5, 0.999, 1.0}) {
+  constexpr std::uint64_t kScale = 1'000'000'000'000;
+  for (const double fraction : {1e-12, 1e-6, 0.07, 0.1, 0.14, 0.25, 0.5, 0.999, 1.0}) {
     for (std::size_t n = 1; n <= 300; ++n) {
       const std::size_t k = igmp::detail::newest_node_count(n, fraction);
       ASSERT_GE(k, 1u) << n << " " << fraction;
       ASSERT_LE(k, n) << n << " " << fraction;
-      // Covers the fraction: k >= fraction * n, i.e. k * 1e6 >= fraction * 1e6 * n in integers.
-      const auto scaled = static_cast<std::uint64_t>(std::llround(fraction * 1e6));
-      ASSERT_GE(k * 1000000u, scaled * n) << n << " " << fraction;
+      // Covers the fraction: k >= fraction * n, i.e. k * 1e12 >= fraction * 1e12 * n in integers.
+      const auto scaled = static_cast<std::uint64_t>(std::llround(fraction * 1e12));
+      ASSERT_GE(k * kScale, scaled * n) << n << " " << fraction;
       // Smallest such count (k - 1 would not cover it), unless the floor of 1 decides.
       if (k > 1) {
-        ASSERT_LT((k - 1) * 1000000u, scaled * n) << n << " " << fraction;
+        ASSERT_LT((k - 1) * kScale, scaled * n) << n << " " << fraction;
       }
     }
   }
@@ -371,6 +373,28 @@ TEST(GraspMotionPlanner, NewestNodeWindowIsTheSmallestCoveringCount) {
   EXPECT_EQ(igmp::detail::newest_node_count(1001, 0.25), 251u);
   EXPECT_EQ(igmp::detail::newest_node_count(3, 0.25), 1u);
   EXPECT_EQ(igmp::detail::newest_node_count(100, 0.07), 7u);  // 0.07 * 100 is 7.000000000000001
+}
+
+// The local samples' centres come from the newest end of the tree (nodes are numbered in the order
+// they were added), and every node of that window is drawn.
+TEST(GraspMotionPlanner, NewestNodeIndexIsDrawnFromTheNewestEnd) {
+  igmp::Rng rng(7);
+  for (const auto& [n, fraction, first] :
+       {std::tuple<std::size_t, double, std::size_t>{100, 0.25, 75},
+        {101, 0.25, 75},
+        {10, 1.0, 0},
+        {1, 0.25, 0},
+        {7, 1e-12, 6}}) {
+    std::vector<int> hits(n, 0);
+    for (int draw = 0; draw < 4000; ++draw) {
+      const std::size_t i = igmp::detail::newest_node_index(n, fraction, rng);
+      ASSERT_LT(i, n);
+      ASSERT_GE(i, first) << n << " " << fraction;
+      ++hits[i];
+    }
+    for (std::size_t i = first; i < n; ++i)
+      EXPECT_GT(hits[i], 0) << n << " " << fraction << " " << i;
+  }
 }
 
 TEST(GraspMotionPlanner, BadSettingsAreNamed) {
@@ -408,6 +432,11 @@ TEST(GraspMotionPlanner, BadSettingsAreNamed) {
     bad = ok;
     bad.goal_local_recent_fraction = fraction;
     EXPECT_EQ(argument_of(bad), "settings.goal_local_recent_fraction") << fraction;
+  }
+  for (const double fraction : {1.0, 1e-12}) {  // the interval's closed end, and a tiny fraction
+    igmp::GraspMotionPlannerSettings good = ok;
+    good.goal_local_recent_fraction = fraction;
+    EXPECT_NO_THROW(good.validate()) << fraction;
   }
   bad = ok;
   bad.first_goal_pose_draws = 0;

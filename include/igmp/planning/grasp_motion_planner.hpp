@@ -84,18 +84,18 @@ struct GraspMotionPlannerSettings {
   double range = 0.35;
   /// Local sampling for the goal trees (our addition; the thesis' connectTrees of Alg. 1 line 21
   /// extends both trees toward uniform samples only): when a goal tree takes its turn to extend,
-  /// with this probability it extends toward a point drawn around one of its own nodes (chosen
-  /// uniformly) with a normal deviate of `goal_local_sigma` rad per joint, clamped into the joint
-  /// limits, instead of toward a uniform sample. A grasp configuration sits in a pocket of the
-  /// free space (the open hand around the object, close to the obstacles): nearly every 0.35 rad
-  /// step toward a uniform sample from there collides, and the goal tree stays at a few dozen
-  /// nodes while the start tree grows to 10^4-10^5. Local steps let it work its way out. On
-  /// SpaceJustin's two cupboard cells with obstacles (seeds 1-20, medians against uniform sampling
-  /// only): CAP-RRT 0.56 s against 1.79 s (can) and 1.07 s against 4.36 s (bottle), PCA-RRT
-  /// 0.19 s against 3.00 s and 0.58 s against 0.76 s; none of the 16 cell/variant pairs got
-  /// clearly slower (README, Status). The values were chosen on seeds 1-10 of those cells among
-  /// probabilities 0.5, 0.8, 1.0 and sigmas 0.1, 0.2, 0.4. 0 restores the thesis' uniform
-  /// sampling.
+  /// with this probability it extends toward a point drawn around one of its own nodes (one of
+  /// the newest, goal_local_recent_fraction) with a normal deviate of `goal_local_sigma` rad per
+  /// joint, clamped into the joint limits, instead of toward a uniform sample. A grasp
+  /// configuration sits in a pocket of the free space (the open hand around the object, close to
+  /// the obstacles): nearly every 0.35 rad step toward a uniform sample from there collides, and
+  /// the goal tree stays at a few dozen nodes while the start tree grows to 10^4-10^5. Local steps
+  /// let it work its way out. On SpaceJustin's two cupboard cells with obstacles (seeds 1-20,
+  /// medians against uniform sampling only): CAP-RRT 0.56 s against 1.79 s (can) and 1.07 s
+  /// against 4.36 s (bottle), PCA-RRT 0.19 s against 3.00 s and 0.58 s against 0.76 s; none of the
+  /// 16 cell/variant pairs got clearly slower (README, Status). The values were chosen on seeds
+  /// 1-10 of those cells among probabilities 0.5, 0.8, 1.0 and sigmas 0.1, 0.2, 0.4. 0 restores the
+  /// thesis' uniform sampling.
   double goal_local_probability = 0.5;
   /// Standard deviation of the local samples per joint (rad, > 0); see goal_local_probability.
   double goal_local_sigma = 0.4;
@@ -105,11 +105,13 @@ struct GraspMotionPlannerSettings {
   /// nodes in the pocket, where nearly every step collides; its newest nodes are the ones that got
   /// furthest out, so sampling around them pushes the tree outward instead of refilling the
   /// pocket (in the spirit of the frontier bias of expansive-space trees). On SpaceJustin, seeds
-  /// 1-30 per cell, each seed run with 1 and with 0.25 in one process (README, Status): CAP-RRT
-  /// 0.66 (can) and 0.70 (bottle) by geometric mean of the per-seed time ratios in the cupboard
-  /// with obstacles, PCA-RRT 0.64 on the free cupboard can and 0.85 on the cupboard can with
-  /// obstacles, 0.89-1.09 on the other 11 cell/variant pairs; summed time 0.81. 0.1 gave the same
-  /// on the two cupboard cells with obstacles (0.73 and 0.68), 0.5 less (0.77 and 0.78).
+  /// 1-50 per cell, each seed run with 0.25 and with 1 in one process (README, Status), by
+  /// geometric mean of the per-seed time ratios: CAP-RRT 0.80 (can) and 0.79 (bottle) in the
+  /// cupboard with obstacles, 1.13 and 1.06 in the free cupboard, 1.00-1.02 on the tabletop;
+  /// PCA-RRT 0.89 on the cupboard can with obstacles, 1.23 on the free cupboard bottle, 0.99-1.02
+  /// elsewhere; summed time 0.86 (CAP-RRT) and 0.997 (PCA-RRT). A trade for the slowest cells.
+  /// 0.25 was chosen among 0.1, 0.25 and 0.5 on seeds 1-30 of the two cupboard cells with
+  /// obstacles (CAP-RRT 0.73 / 0.68, 0.66 / 0.70 and 0.77 / 0.78).
   double goal_local_recent_fraction = 0.25;
   /// Before the first goal, how many hand poses one findGoal call (Alg. 2) may draw until one
   /// passes the sampler's pose check (CAP-RRT's capability map, `reachable(T)` of Table 4.2; our
@@ -238,6 +240,13 @@ namespace detail {
 [[nodiscard]] inline std::size_t newest_node_count(std::size_t n, double fraction) {
   const double count = std::ceil(fraction * static_cast<double>(n) - 1e-9);
   return std::clamp<std::size_t>(static_cast<std::size_t>(count), 1, n);
+}
+
+/// A node index drawn uniformly among the newest newest_node_count(n, fraction) of a tree's `n`
+/// nodes (n >= 1; nodes are numbered in the order they were added).
+[[nodiscard]] inline std::size_t newest_node_index(std::size_t n, double fraction, Rng& rng) {
+  const std::size_t newest = newest_node_count(n, fraction);
+  return n - newest + static_cast<std::size_t>(uniform_index(rng, newest));
 }
 
 /// Forwards validity queries to the user's checker and books their time as the collision phase.
@@ -595,8 +604,8 @@ class GraspMotionPlanner {
 
     /// connectTrees(startTree, goalTree[i]) of Alg. 1 line 21, one RRT-Connect round: one tree
     /// extends toward a uniform sample (the goal tree, with Settings::goal_local_probability,
-    /// toward a sample around one of its nodes), the other connects to the new node; the roles
-    /// alternate. Returns (start-tree node, goal-tree node) of the meeting point.
+    /// toward a sample around one of its newest nodes), the other connects to the new node; the
+    /// roles alternate. Returns (start-tree node, goal-tree node) of the meeting point.
     std::optional<std::pair<std::size_t, std::size_t>> connect_trees(std::size_t goal_index) {
       TreeType& goal_tree = goal_trees[goal_index];
       const bool extend_start = extend_start_next;
@@ -618,10 +627,8 @@ class GraspMotionPlanner {
     Configuration goal_tree_sample(const TreeType& goal_tree) {
       const Settings& s = planner.settings_;
       if (s.goal_local_probability > 0.0 && uniform01(rng) < s.goal_local_probability) {
-        const std::size_t n = goal_tree.size();
-        const std::size_t newest = detail::newest_node_count(n, s.goal_local_recent_fraction);
-        const Configuration& centre =
-            goal_tree.configuration(n - newest + uniform_index(rng, newest));
+        const Configuration& centre = goal_tree.configuration(
+            detail::newest_node_index(goal_tree.size(), s.goal_local_recent_fraction, rng));
         return gaussian_in_box(rng, centre, s.goal_local_sigma, core.lower(), core.upper());
       }
       return core.sample_uniform(rng);
