@@ -10,7 +10,7 @@
 ///        [--markdown FILE] [--seed-base N] [--tables LIST] [--core-goals K]
 ///   LIST is comma-separated; planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl; cells: the
 ///   SceneCell names (e.g. tabletop-free-can); tables: main,phases,geometry,core (the default) and
-///   the ablations retreat, local, draws, hand and newest (on request: PCA-RRT and CAP-RRT,
+///   the ablations retreat, local, draws, hand, newest and every (on request: PCA-RRT and CAP-RRT,
 ///   whatever --planners says, with and without one of our additions, kAblations below:
 ///   SpaceJustin's world -x retreat chain, GraspMotionPlannerSettings::retreat_world_directions;
 ///   the goal trees' local sampling, GraspMotionPlannerSettings::goal_local_probability; the
@@ -18,8 +18,9 @@
 ///   pose is redrawn when CAP-RRT's capability map or, for both variants, the open-hand test
 ///   rejects it); the open-hand test before IK, GraspMotionPlannerSettings::hand_pose_precheck;
 ///   the goal trees' local samples around their newest nodes,
-///   GraspMotionPlannerSettings::goal_local_recent_fraction; per seed the run with it first, then
-///   the one without).
+///   GraspMotionPlannerSettings::goal_local_recent_fraction; the goal trees' local samples on
+///   every turn instead of half of them, GraspMotionPlannerSettings::goal_local_probability 1
+///   against 0.5; per seed the run with it first, then the one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -78,7 +79,7 @@ struct Ablation {
   std::string_view what;    ///< the addition, for the table's heading
   void (*switch_off)(spacejustin::ProblemSettings&);
 };
-constexpr std::array<Ablation, 5> kAblations{{
+constexpr std::array<Ablation, 6> kAblations{{
     {"retreat", "-no-world-retreat",
      "the world -x retreat chain (`spacejustin::default_planner_settings()`)",
      [](spacejustin::ProblemSettings& s) { s.planner.retreat_world_directions.clear(); }},
@@ -96,6 +97,10 @@ constexpr std::array<Ablation, 5> kAblations{{
      "the goal trees' local samples around their newest nodes "
      "(`GraspMotionPlannerSettings::goal_local_recent_fraction`)",
      [](spacejustin::ProblemSettings& s) { s.planner.goal_local_recent_fraction = 1.0; }},
+    {"every", "-local-half",
+     "the goal trees' local samples on every turn "
+     "(`GraspMotionPlannerSettings::goal_local_probability` 1, not session 8's 0.5)",
+     [](spacejustin::ProblemSettings& s) { s.planner.goal_local_probability = 0.5; }},
 }};
 
 double seconds_since(Clock::time_point t0) {
@@ -129,7 +134,7 @@ void usage() {
   std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
                "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
                "                     [--tables main,phases,geometry,core,\n"
-               "                               retreat,local,draws,hand,newest]\n"
+               "                               retreat,local,draws,hand,newest,every]\n"
                "                     [--core-goals K]\n"
                "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
                "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";

@@ -31,8 +31,8 @@ constexpr int kSeeds = 20;
 // Verified successes out of seeds 1-20 (iteration budget below; the runs are deterministic), as
 // measured with this test's checks at the commit that set them (5 mm object margin, 2 mm hand
 // margin, 0.25 m retreat chains along the approach axis and along world -x, PCA-RRT drawing both
-// main-axis rolls, goal trees extending toward local samples half of the time (probability 0.5,
-// sigma 0.4 rad, around their newest quarter of nodes), up to 64 hand-pose draws per findGoal
+// main-axis rolls, goal trees extending toward local samples on every turn (probability 1, sigma
+// 0.4 rad, around their newest quarter of nodes), up to 64 hand-pose draws per findGoal
 // before the first goal, the open hand tested before IK, 1000000 iterations, the start the home
 // posture (-95, 10, -110, -115, -10, 60, 0) deg), minus one as a margin. Issue 5 asks for >= 19 of
 // 20 on every cell: all 16 cell/variant pairs solve 20 of 20, and every solved run passes the
@@ -55,13 +55,14 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
 // smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
-// so only the hard runs pay for it. The most iterations a solved run needs is 20715 (CAP-RRT,
-// cupboard bottle with obstacles, seed 8; 0.56 s of planning on the 2-core CI machine with another
-// job on the other core; the thesis allowed 100 s per query); PCA-RRT's most is 12655 (cupboard
-// can with obstacles, seed 17). Before the local samples around the goal trees' newest nodes:
+// so only the hard runs pay for it. The most iterations a solved run needs is 14958 (CAP-RRT,
+// cupboard bottle with obstacles, seed 19; the thesis allowed 100 s per query); PCA-RRT's most is
+// 6736 (free cupboard can, seed 9). With the goal trees' local samples on half of their turns:
+// 20715 and 12655; before the local samples around the goal trees' newest nodes:
 // 26185 and 11900; before the open-hand test before IK: 38562 and 40049; before
 // first_goal_pose_draws CAP-RRT needed 222436, before the goal trees' local sampling 404823. A
-// failed run would cost the whole budget, about 27 s at that rate.
+// failed run would cost the whole budget, about half a minute (session 11: 20715 iterations in
+// 0.56 s on the 2-core CI machine with another job on the other core).
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }

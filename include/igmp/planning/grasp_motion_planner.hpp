@@ -90,13 +90,21 @@ struct GraspMotionPlannerSettings {
   /// configuration sits in a pocket of the free space (the open hand around the object, close to
   /// the obstacles): nearly every 0.35 rad step toward a uniform sample from there collides, and
   /// the goal tree stays at a few dozen nodes while the start tree grows to 10^4-10^5. Local steps
-  /// let it work its way out. On SpaceJustin's two cupboard cells with obstacles (seeds 1-20,
-  /// medians against uniform sampling only): CAP-RRT 0.56 s against 1.79 s (can) and 1.07 s
-  /// against 4.36 s (bottle), PCA-RRT 0.19 s against 3.00 s and 0.58 s against 0.76 s; none of the
-  /// 16 cell/variant pairs got clearly slower (README, Status). The values were chosen on seeds
-  /// 1-10 of those cells among probabilities 0.5, 0.8, 1.0 and sigmas 0.1, 0.2, 0.4. 0 restores the
-  /// thesis' uniform sampling.
-  double goal_local_probability = 0.5;
+  /// let it work its way out; the start tree, which samples uniformly, does the global search,
+  /// and the clamped normal still reaches every configuration in the limits. Session 8 chose 0.5
+  /// (SpaceJustin's two cupboard cells with obstacles, seeds 1-20, medians against uniform
+  /// sampling only: CAP-RRT 0.56 s against 1.79 s and 1.07 s against 4.36 s, PCA-RRT 0.19 s
+  /// against 3.00 s and 0.58 s against 0.76 s; chosen on seeds 1-10 among 0.5, 0.8, 1.0 before
+  /// the goal trees' samples were centred on their newest nodes). With that centring, 1 is
+  /// faster on the cupboard cells: seeds 1-50 per cell, each seed run with 1 and with 0.5 in one
+  /// process (README, Status), geometric means of the per-seed time ratios: CAP-RRT 0.74 and 0.81
+  /// on the cupboard can and bottle with obstacles, 0.78 and 0.79 in the free cupboard, 0.88-1.01
+  /// on the tabletop; PCA-RRT 0.56-0.75 on three cupboard cells, 1.00 on the cupboard bottle with
+  /// obstacles, 0.99-1.04 on the tabletop; summed time 0.83 (CAP-RRT) and 0.78 (PCA-RRT). 1
+  /// was chosen over 0.8 in a harness on the same seeds (CAP-RRT on the two cupboard cells with
+  /// obstacles 0.73 and 0.79 against 0.86 and 0.84; summed over the 16 pairs 0.80 against 0.84).
+  /// 0 restores the thesis' uniform sampling.
+  double goal_local_probability = 1.0;
   /// Standard deviation of the local samples per joint (rad, > 0); see goal_local_probability.
   double goal_local_sigma = 0.4;
   /// Which nodes a local sample is drawn around (our addition, in (0, 1]): one chosen uniformly
