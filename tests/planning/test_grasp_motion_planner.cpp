@@ -61,8 +61,8 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 // 20715 and 12655; before the local samples around the goal trees' newest nodes:
 // 26185 and 11900; before the open-hand test before IK: 38562 and 40049; before
 // first_goal_pose_draws CAP-RRT needed 222436, before the goal trees' local sampling 404823. A
-// failed run would cost the whole budget, about half a minute (session 11: 20715 iterations in
-// 0.56 s on the 2-core CI machine with another job on the other core).
+// failed run would cost the whole budget, about 50 s at the rate of the slowest solved run
+// (14958 iterations in 0.72 s on the 2-core CI machine with another job on the other core).
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }

@@ -96,30 +96,36 @@ struct GraspMotionPlannerSettings {
   /// sampling only: CAP-RRT 0.56 s against 1.79 s and 1.07 s against 4.36 s, PCA-RRT 0.19 s
   /// against 3.00 s and 0.58 s against 0.76 s; chosen on seeds 1-10 among 0.5, 0.8, 1.0 before
   /// the goal trees' samples were centred on their newest nodes). With that centring, 1 is
-  /// faster on the cupboard cells: seeds 1-50 per cell, each seed run with 1 and with 0.5 in one
-  /// process (README, Status), geometric means of the per-seed time ratios: CAP-RRT 0.74 and 0.81
-  /// on the cupboard can and bottle with obstacles, 0.78 and 0.79 in the free cupboard, 0.88-1.01
-  /// on the tabletop; PCA-RRT 0.56-0.75 on three cupboard cells, 1.00 on the cupboard bottle with
-  /// obstacles, 0.99-1.04 on the tabletop; summed time 0.83 (CAP-RRT) and 0.78 (PCA-RRT). 1
-  /// was chosen over 0.8 in a harness on the same seeds (CAP-RRT on the two cupboard cells with
-  /// obstacles 0.73 and 0.79 against 0.86 and 0.84; summed over the 16 pairs 0.80 against 0.84).
-  /// 0 restores the thesis' uniform sampling.
+  /// faster on seven of the eight cupboard cell/variant pairs and even on the eighth: seeds 1-50
+  /// per cell, each seed run with 1 and with 0.5 in one process (README, Status), geometric means
+  /// of the per-seed time ratios: CAP-RRT 0.74 and 0.81 on the cupboard can and bottle with
+  /// obstacles, 0.78 and 0.79 in the free cupboard, 0.88-1.01 on the tabletop; PCA-RRT 0.56-0.75 on
+  /// three cupboard cells, 1.00 on the cupboard bottle with obstacles, 0.99-1.04 on the tabletop;
+  /// summed time 0.83 (CAP-RRT) and 0.78 (PCA-RRT). 1 was chosen over 0.8 in a harness on the same
+  /// seeds (CAP-RRT on the two cupboard cells with obstacles 0.73 and 0.79 against 0.86 and 0.84;
+  /// summed over the 16 pairs 0.80 against 0.84). 0 restores the thesis' uniform sampling.
   double goal_local_probability = 1.0;
   /// Standard deviation of the local samples per joint (rad, > 0); see goal_local_probability.
+  /// Chosen in session 8 among 0.1, 0.2 and 0.4 (with probability 0.5, seeds 1-10 of the two
+  /// cupboard cells with obstacles; 0.1 clearly worse); with probability 1, 0.3 and 0.6 were no
+  /// better (seeds 1-50, summed time over the 16 cell/variant pairs 1.01 and 0.98; README,
+  /// Status).
   double goal_local_sigma = 0.4;
   /// Which nodes a local sample is drawn around (our addition, in (0, 1]): one chosen uniformly
   /// among the newest ceil(fraction x n) of the goal tree's n nodes; 1 draws among all of them
   /// (session 8's choice). A tree grown from a grasp in a pocket of the free space has most of its
   /// nodes in the pocket, where nearly every step collides; its newest nodes are the ones that got
   /// furthest out, so sampling around them pushes the tree outward instead of refilling the
-  /// pocket (in the spirit of the frontier bias of expansive-space trees). On SpaceJustin, seeds
-  /// 1-50 per cell, each seed run with 0.25 and with 1 in one process (README, Status), by
+  /// pocket (in the spirit of the frontier bias of expansive-space trees). On SpaceJustin, with
+  /// goal_local_probability 0.5 (session 11), seeds 1-50 per cell, each seed run with 0.25 and
+  /// with 1 in one process (README, Status), by
   /// geometric mean of the per-seed time ratios: CAP-RRT 0.80 (can) and 0.79 (bottle) in the
   /// cupboard with obstacles, 1.13 and 1.06 in the free cupboard, 1.00-1.02 on the tabletop;
   /// PCA-RRT 0.89 on the cupboard can with obstacles, 1.23 on the free cupboard bottle, 0.99-1.02
   /// elsewhere; summed time 0.86 (CAP-RRT) and 0.997 (PCA-RRT). A trade for the slowest cells.
   /// 0.25 was chosen among 0.1, 0.25 and 0.5 on seeds 1-30 of the two cupboard cells with
-  /// obstacles (CAP-RRT 0.73 / 0.68, 0.66 / 0.70 and 0.77 / 0.78).
+  /// obstacles (CAP-RRT 0.73 / 0.68, 0.66 / 0.70 and 0.77 / 0.78); with probability 1, 0.1
+  /// was even with 0.25 (seeds 1-50, summed time 1.00).
   double goal_local_recent_fraction = 0.25;
   /// Before the first goal, how many hand poses one findGoal call (Alg. 2) may draw until one
   /// passes the sampler's pose check (CAP-RRT's capability map, `reachable(T)` of Table 4.2; our
