@@ -20,7 +20,8 @@
 ///   the goal trees' local samples around their newest nodes,
 ///   GraspMotionPlannerSettings::goal_local_recent_fraction; the goal trees' local samples on
 ///   every turn instead of half of them, GraspMotionPlannerSettings::goal_local_probability 1
-///   against 0.5; per seed the run with it first, then the one without).
+///   against 0.5; the fingers' reach test before IK, GraspMotionPlannerSettings::reach_precheck;
+///   per seed the run with it first, then the one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -79,7 +80,7 @@ struct Ablation {
   std::string_view what;    ///< the addition, for the table's heading
   void (*switch_off)(spacejustin::ProblemSettings&);
 };
-constexpr std::array<Ablation, 6> kAblations{{
+constexpr std::array<Ablation, 7> kAblations{{
     {"retreat", "-no-world-retreat",
      "the world -x retreat chain (`spacejustin::default_planner_settings()`)",
      [](spacejustin::ProblemSettings& s) { s.planner.retreat_world_directions.clear(); }},
@@ -101,6 +102,9 @@ constexpr std::array<Ablation, 6> kAblations{{
      "the goal trees' local samples on every turn "
      "(`GraspMotionPlannerSettings::goal_local_probability` 1, not session 8's 0.5)",
      [](spacejustin::ProblemSettings& s) { s.planner.goal_local_probability = 0.5; }},
+    {"reach", "-no-reach-check",
+     "the fingers' reach test before IK (`GraspMotionPlannerSettings::reach_precheck`)",
+     [](spacejustin::ProblemSettings& s) { s.planner.reach_precheck = false; }},
 }};
 
 double seconds_since(Clock::time_point t0) {
@@ -134,7 +138,7 @@ void usage() {
   std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
                "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
                "                     [--tables main,phases,geometry,core,\n"
-               "                               retreat,local,draws,hand,newest,every]\n"
+               "                               retreat,local,draws,hand,newest,every,reach]\n"
                "                     [--core-goals K]\n"
                "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
                "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";

@@ -174,6 +174,8 @@ void write_json(const std::string& path, const Options& options, const sj::Plann
       << ", \"map_rejections\": " << s.map_rejections
       << ", \"hand_pose_rejections\": " << s.hand_pose_rejections
       << ", \"hand_pose_checks\": " << s.hand_pose_checks
+      << ", \"reach_rejections\": " << s.reach_rejections
+      << ", \"reach_checks\": " << s.reach_checks
       << ", \"collision_rejections\": " << s.collision_rejections
       << ", \"grasp_rejections\": " << s.grasp_rejections
       << ", \"closing_rejections\": " << s.closing_rejections

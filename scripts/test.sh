@@ -23,7 +23,7 @@ ctest --test-dir build/test --output-on-failure -j"$JOBS"
 
 echo "== scenario benchmark smoke run (so it cannot rot)"
 build/test/benchmarks/baselines/thesis_tables --runs 2 --time-limit 5 \
-  --cells tabletop-free-can,cupboard-obstacles-bottle --tables main,retreat,local,draws,hand,newest,every \
+  --cells tabletop-free-can,cupboard-obstacles-bottle --tables main,retreat,local,draws,hand,newest,every,reach \
   --csv build/test/smoke.csv >/dev/null
 
 echo "== build + test (ASan + UBSan)"

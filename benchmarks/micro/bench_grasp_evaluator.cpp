@@ -82,6 +82,23 @@ void BM_ReachablePoints_Can(benchmark::State& state) {
 }
 BENCHMARK(BM_ReachablePoints_Can);
 
+// The same poses 0.1 m farther out, where no finger reaches the can: most of the poses the
+// planner's reach test before IK rejects look like this.
+void BM_ReachablePoints_CanOutOfReach(benchmark::State& state) {
+  const igmp::ReachablePointQuery<Hand> query(workspaces(), can().points(), can().normals());
+  const auto poses = side_poses(0.033 + 0.24);
+  igmp::ReachablePoints out;
+  std::size_t i = 0, reaching = 0;
+  for (auto _ : state) {
+    query.compute(poses[i++ % poses.size()], out);
+    reaching += out.reaching_fingers();
+    benchmark::DoNotOptimize(out.fingers.data());
+  }
+  state.counters["reaching_fingers_per_query"] =
+      static_cast<double>(reaching) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ReachablePoints_CanOutOfReach);
+
 void BM_CountReachingFingers_Can(benchmark::State& state) {
   const igmp::ReachablePointQuery<Hand> query(workspaces(), can().points(), can().normals());
   const auto poses = side_poses(0.033 + 0.14);

@@ -2,7 +2,8 @@
 # Reduced chapter-6 run (the full 50 x 100 s protocol does not fit a session on this machine) and
 # the ablations (the world retreat chain, the goal trees' local sampling, the hand-pose redraws before
 # the first goal, the open-hand test before IK, the goal trees' local samples around their newest
-# nodes, the goal trees' local samples on every turn); see README.md, section
+# nodes, the goal trees' local samples on every turn, the fingers' reach test before IK); see
+# README.md, section
 # Results. Usage: run_reduced.sh BUILD_DIR OUT_DIR
 # BUILD_DIR holds benchmarks/baselines/thesis_tables (Release or RelWithDebInfo); the capability
 # map is cached in $IGMP_CACHE_DIR, default BUILD_DIR (built on first use, not timed).
@@ -17,6 +18,6 @@ echo "main rc $?"
 "$B" --runs 10 --time-limit 5 --tables core \
     --csv "$OUT/chapter6_core.csv" --markdown "$OUT/chapter6_core.md" > "$OUT/core.out" 2> "$OUT/core.err"
 echo "core rc $?"
-"$B" --runs 10 --time-limit 10 --tables retreat,local,draws,hand,newest,every \
+"$B" --runs 10 --time-limit 10 --tables retreat,local,draws,hand,newest,every,reach \
     --csv "$OUT/chapter6_ablations.csv" --markdown "$OUT/chapter6_ablations.md" > "$OUT/ablations.out" 2> "$OUT/ablations.err"
 echo "ablations rc $?"

@@ -252,6 +252,25 @@ TEST(ReachEvaluator, FarPoseHasNoGrasp) {
   EXPECT_FALSE(evaluator.evaluate(away, rng).has_value());
 }
 
+// Two evaluations' results and reports agree exactly; returns whether they found a grasp.
+bool expect_same_evaluation(const std::optional<igmp::Grasp>& ga, const GraspEvaluator<Hand>& a,
+                            const std::optional<igmp::Grasp>& gb, const GraspEvaluator<Hand>& b) {
+  EXPECT_EQ(ga.has_value(), gb.has_value());
+  EXPECT_EQ(a.last_report().outcome, b.last_report().outcome);
+  EXPECT_EQ(a.last_report().reaching_fingers, b.last_report().reaching_fingers);
+  EXPECT_EQ(a.last_report().search_evaluations, b.last_report().search_evaluations);
+  if (!ga || !gb) return false;
+  EXPECT_EQ(ga->epsilon_quality, gb->epsilon_quality);
+  EXPECT_EQ(ga->icr_quality, gb->icr_quality);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(ga->fingers[i].in_contact, gb->fingers[i].in_contact);
+    EXPECT_EQ(ga->fingers[i].point, gb->fingers[i].point);
+    EXPECT_EQ(ga->fingers[i].joints, gb->fingers[i].joints);
+    EXPECT_EQ(ga->fingers[i].region, gb->fingers[i].region);
+  }
+  return true;
+}
+
 TEST(ReachEvaluator, DeterministicForAFixedSeed) {
   const auto s = settings();
   GraspEvaluator<Hand> a(hand(), workspaces(), can(), s), b(hand(), workspaces(), can(), s);
@@ -261,18 +280,34 @@ TEST(ReachEvaluator, DeterministicForAFixedSeed) {
   for (const auto& pose : poses) {
     const auto ga = a.evaluate(pose, rng_a);
     const auto gb = b.evaluate(pose, rng_b);
-    ASSERT_EQ(ga.has_value(), gb.has_value());
-    EXPECT_EQ(a.last_report().search_evaluations, b.last_report().search_evaluations);
-    if (!ga) continue;
-    ++valid;
-    EXPECT_EQ(ga->epsilon_quality, gb->epsilon_quality);
-    EXPECT_EQ(ga->icr_quality, gb->icr_quality);
-    for (std::size_t i = 0; i < 5; ++i) {
-      EXPECT_EQ(ga->fingers[i].in_contact, gb->fingers[i].in_contact);
-      EXPECT_EQ(ga->fingers[i].point, gb->fingers[i].point);
-      EXPECT_EQ(ga->fingers[i].joints, gb->fingers[i].joints);
-      EXPECT_EQ(ga->fingers[i].region, gb->fingers[i].region);
-    }
+    valid += expect_same_evaluation(ga, a, gb, b) ? 1u : 0u;
+  }
+  EXPECT_GE(valid, 1u);
+}
+
+// The planner's reach test before IK (GraspMotionPlannerSettings::reach_precheck):
+// compute_reachable_points() counts what the query's early-exit count finds, and an evaluate()
+// after it, of the same pose or of another, gives exactly what a fresh evaluator gives.
+TEST(ReachEvaluator, ReachablePointsComputedBeforehandChangeNoResult) {
+  const auto s = settings();
+  GraspEvaluator<Hand> fresh(hand(), workspaces(), can(), s),
+      reused(hand(), workspaces(), can(), s);
+  const Eigen::Isometry3d far = side_pose(0.5, 0.5 * std::numbers::pi, 0.0);
+  igmp::Rng rng_fresh(5), rng_reused(5);
+  std::size_t valid = 0;
+  for (const auto& pose : side_poses(0.033 + 0.14)) {
+    const std::size_t reaching = reused.compute_reachable_points(pose);
+    EXPECT_EQ(reaching, fresh.reaching_fingers(pose));
+    EXPECT_EQ(reaching, reused.last_reachable_points().reaching_fingers());
+    const auto ga = fresh.evaluate(pose, rng_fresh);
+    const auto gb = reused.evaluate(pose, rng_reused);
+    valid += expect_same_evaluation(ga, fresh, gb, reused) ? 1u : 0u;
+    // Points computed for another pose are not taken for this one: the far pose reaches
+    // nothing, and the grasp is found all the same.
+    EXPECT_EQ(reused.compute_reachable_points(far), 0u);
+    const auto gc = fresh.evaluate(pose, rng_fresh);
+    const auto gd = reused.evaluate(pose, rng_reused);
+    expect_same_evaluation(gc, fresh, gd, reused);
   }
   EXPECT_GE(valid, 1u);
 }
@@ -333,6 +368,8 @@ TEST(ReachEvaluator, BadInputThrows) {
   Eigen::Isometry3d bad = Eigen::Isometry3d::Identity();
   bad.translation().x() = std::nan("");
   EXPECT_EQ(igmp::test::thrown_argument([&] { (void)evaluator.evaluate(bad, rng); }),
+            "object_T_hand");
+  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)evaluator.compute_reachable_points(bad); }),
             "object_T_hand");
 }
 

@@ -207,12 +207,15 @@ TEST(ReachPoints, MatchesBruteForceScanOfTheVoxelMap) {
   const igmp::ReachablePointQuery<AnalyticHand> query(workspaces, points, normals);
   igmp::ReachablePoints out;
   std::size_t total = 0;
-  for (int pose = 0; pose < 4; ++pose) {
-    // Object frame = hand frame shifted and rotated a little (the cloud covers the fingertips).
+  for (int pose = 0; pose < 6; ++pose) {
+    // Object frame = hand frame shifted and rotated a little (the cloud covers the fingertips);
+    // the last two shifted by 5-10 cm, so the cloud's edge crosses the workspaces and the scan's
+    // block and cell rejects cut through them.
     Eigen::Isometry3d object_T_hand = Eigen::Isometry3d::Identity();
     object_T_hand.linear() =
         Eigen::AngleAxisd(0.2 * pose, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-    object_T_hand.translation() = Eigen::Vector3d(0.005 * pose, -0.004 * pose, 0.002);
+    object_T_hand.translation() = pose < 4 ? Eigen::Vector3d(0.005 * pose, -0.004 * pose, 0.002)
+                                           : Eigen::Vector3d(0.05 * (pose - 3), -0.06, 0.05);
     query.compute(object_T_hand, out);
     ASSERT_EQ(out.fingers.size(), 3u);
     std::size_t reaching = 0;

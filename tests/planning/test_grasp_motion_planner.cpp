@@ -55,14 +55,15 @@ int measured_successes(std::size_t cell, sj::PlannerVariant variant) {
 }
 // A deterministic budget (no wall clock in tests): iterations of Alg. 1. A run solved within a
 // smaller budget solves identically within a larger one (test SolvedRunIsTheSameInAnyLargerBudget),
-// so only the hard runs pay for it. The most iterations a solved run needs is 14958 (CAP-RRT,
-// cupboard bottle with obstacles, seed 19; the thesis allowed 100 s per query); PCA-RRT's most is
-// 6736 (free cupboard can, seed 9). With the goal trees' local samples on half of their turns:
+// so only the hard runs pay for it. The most iterations a solved run needs is 12624 (CAP-RRT,
+// cupboard bottle with obstacles, seed 3; the thesis allowed 100 s per query); PCA-RRT's most is
+// 32892 (cupboard can with obstacles, seed 19; next 7363). Before the fingers' reach test before
+// IK: 14958 and 6736; with the goal trees' local samples on half of their turns:
 // 20715 and 12655; before the local samples around the goal trees' newest nodes:
 // 26185 and 11900; before the open-hand test before IK: 38562 and 40049; before
 // first_goal_pose_draws CAP-RRT needed 222436, before the goal trees' local sampling 404823. A
-// failed run would cost the whole budget, about 50 s at the rate of the slowest solved run
-// (14958 iterations in 0.72 s on the 2-core CI machine with another job on the other core).
+// failed run would cost the whole budget: 30-140 s at the rates of those two runs (12624
+// iterations in 0.37 s, 32892 in 4.7 s, on the 2-core machine with nothing else running).
 constexpr std::uint64_t kIterationBudget = 1'000'000;
 
 const sj::PlanningContext& context() { return igmp::test::shared_planning_context(); }
@@ -283,11 +284,14 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
   EXPECT_GE(s.goals_found, 1u);
   EXPECT_GE(s.goal_attempts, s.goals_found);
   EXPECT_GE(s.ik_calls, s.goals_found);
-  EXPECT_EQ(s.goal_attempts,
-            s.hand_samples_rejected + s.map_rejections + s.hand_pose_rejections + s.ik_calls);
-  // Every pose the map lets through gets the open-hand test before IK (hand_pose_precheck).
-  EXPECT_EQ(s.hand_pose_checks, s.hand_pose_rejections + s.ik_calls);
+  EXPECT_EQ(s.goal_attempts, s.hand_samples_rejected + s.map_rejections + s.hand_pose_rejections +
+                                 s.reach_rejections + s.ik_calls);
+  // Every pose the map lets through gets the open-hand test before IK (hand_pose_precheck), and
+  // every pose that passes it the fingers' reach test (reach_precheck).
+  EXPECT_EQ(s.hand_pose_checks, s.hand_pose_rejections + s.reach_checks);
+  EXPECT_EQ(s.reach_checks, s.reach_rejections + s.ik_calls);
   EXPECT_GT(s.hand_pose_rejections, 0u);
+  EXPECT_GT(s.reach_rejections, 0u);
   EXPECT_EQ(s.ik_calls, s.ik_failures + s.collision_rejections + s.grasp_rejections +
                             s.closing_rejections + s.goals_found);
   // Every goal tries each retreat chain (approach axis + world directions) at least once and at
@@ -305,8 +309,9 @@ TEST(GraspMotionPlanner, StatisticsAddUp) {
 // The redraws of findGoal (Settings::first_goal_pose_draws), iteration by iteration: a run within
 // k iterations is the first k iterations of any longer run (SolvedRunIsTheSameInAnyLargerBudget),
 // so the counters' differences between budgets k - 1 and k are what iteration k did. Before the
-// first goal an iteration draws until a pose passes the checks before IK (map, open hand) and
-// then calls IK once, or stops after first_goal_pose_draws rejections; after it, at most one draw.
+// first goal an iteration draws until a pose passes the checks before IK (map, open hand, reach)
+// and then calls IK once, or stops after first_goal_pose_draws rejections; after it, at most one
+// draw.
 // One problem serves every budget: CAP-RRT's sampler keeps no state between solves at its default
 // failure_weight_factor of 1 (a PCA sampler would carry its region over).
 TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
@@ -316,7 +321,7 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
   sj::PlanningProblem problem(context(), cell, settings);
   igmp::GraspPlanStatistics before;
   int redrawn = 0, exhausted = 0, after_goal = 0;
-  std::uint64_t hand_rejected_before_goal = 0;
+  std::uint64_t hand_rejected_before_goal = 0, reach_rejected_before_goal = 0;
   for (std::uint64_t k = 1; k <= 600 && after_goal < 30; ++k) {
     const auto result = problem.solve(igmp::StopCondition::iteration_limit(k));
     const igmp::GraspPlanStatistics& now = result.statistics;
@@ -324,7 +329,8 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
     const std::uint64_t draws = now.goal_attempts - before.goal_attempts;
     const std::uint64_t ik = now.ik_calls - before.ik_calls;
     const std::uint64_t rejected = (now.map_rejections - before.map_rejections) +
-                                   (now.hand_pose_rejections - before.hand_pose_rejections);
+                                   (now.hand_pose_rejections - before.hand_pose_rejections) +
+                                   (now.reach_rejections - before.reach_rejections);
     ASSERT_EQ(now.hand_samples_rejected, 0u);
     ASSERT_EQ(draws, rejected + ik) << "iteration " << k;
     ASSERT_LE(ik, 1u) << "iteration " << k;
@@ -336,6 +342,7 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
       }
       redrawn += draws > 1;
       hand_rejected_before_goal += now.hand_pose_rejections - before.hand_pose_rejections;
+      reach_rejected_before_goal += now.reach_rejections - before.reach_rejections;
       exhausted += draws == settings.planner.first_goal_pose_draws && ik == 0;
     } else {
       ASSERT_LE(draws, 1u) << "iteration " << k;
@@ -344,9 +351,10 @@ TEST(GraspMotionPlanner, PosesAreRedrawnOnlyBeforeTheFirstGoal) {
     before = now;
     if (result.solved()) break;
   }
-  EXPECT_GT(redrawn, 0);                     // the loop redraws
-  EXPECT_GT(exhausted, 0);                   // and gives up after first_goal_pose_draws
-  EXPECT_GT(hand_rejected_before_goal, 0u);  // the open-hand test's rejections are redrawn too
+  EXPECT_GT(redrawn, 0);                      // the loop redraws
+  EXPECT_GT(exhausted, 0);                    // and gives up after first_goal_pose_draws
+  EXPECT_GT(hand_rejected_before_goal, 0u);   // the open-hand test's rejections are redrawn too
+  EXPECT_GT(reach_rejected_before_goal, 0u);  // and the reach test's
   EXPECT_EQ(after_goal, 30);  // goal search goes on after the first goal, one draw at a time
 }
 

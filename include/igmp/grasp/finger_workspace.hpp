@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -80,8 +81,10 @@ struct WorkspaceVoxel {
 /// differences on a coarse 7^3 grid of the joint box. A voxel stores the sample whose fingertip
 /// lies closest to the voxel centre (first one wins on ties), so the build is deterministic and the
 /// stored fingertip is always inside its voxel. Storage: the occupied voxels in a compact array
-/// sorted by grid index, plus a dense grid of 32-bit indices over the bounding box of the occupied
-/// voxels (about 0.5 MB per DLR-HIT II finger at 2.5 mm).
+/// sorted by grid index, plus one occupancy bit per cell of a dense grid over the bounding box of
+/// the occupied voxels with a running count per 64 cells, so a voxel's index is its rank among the
+/// occupied cells (about 20 KB per DLR-HIT II finger at 2.5 mm, where a grid of 32-bit indices
+/// took 0.5 MB and missed the cache on most lookups of a reachable-point scan).
 ///
 /// Immutable after construction, so `const` use is thread-safe.
 template <Hand H>
@@ -151,7 +154,20 @@ class FingerWorkspace {
     const auto ix = static_cast<std::int64_t>(fx - key_lo_.x());
     const auto iy = static_cast<std::int64_t>(fy - key_lo_.y());
     const auto iz = static_cast<std::int64_t>(fz - key_lo_.z());
-    return cells_[static_cast<std::size_t>(ix + dims_[0] * (iy + dims_[1] * iz))];
+    const auto linear = static_cast<std::size_t>(ix + dims_[0] * (iy + dims_[1] * iz));
+    // Voxels are stored in grid order, so an occupied cell's voxel index is its rank among the
+    // occupied cells: the running count before its 64-cell word plus the bits below it.
+    const std::uint64_t word = occupancy_[linear >> 6];
+    const std::uint64_t bit = std::uint64_t{1} << (linear & 63);
+    if ((word & bit) == 0) return kEmpty;
+    return occupied_before_[linear >> 6] +
+           static_cast<std::uint32_t>(std::popcount(word & (bit - 1)));
+  }
+
+  /// Force direction of voxel `index` (< voxel_count()): voxel(index).force_direction, from a
+  /// compact copy that the reachable-point scan reads.
+  [[nodiscard]] const Eigen::Vector3d& force_direction(std::uint32_t index) const {
+    return force_directions_[index];
   }
 
   /// A lower bound on the distance from `base_p` (finger base frame) to every occupied voxel
@@ -320,13 +336,22 @@ class FingerWorkspace {
     }
     std::sort(ordered.begin(), ordered.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    cells_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]), kEmpty);
+    const auto cell_count = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
+    occupancy_.assign((cell_count + 63) / 64, 0);
     voxels_.reserve(ordered.size());
+    force_directions_.reserve(ordered.size());
     keys_.reserve(ordered.size());
     for (const auto& [linear, candidate] : ordered) {
-      cells_[linear] = static_cast<std::uint32_t>(voxels_.size());
+      occupancy_[linear >> 6] |= std::uint64_t{1} << (linear & 63);
       voxels_.push_back(candidate->voxel);
+      force_directions_.push_back(candidate->voxel.force_direction);
       keys_.push_back(candidate->key);
+    }
+    occupied_before_.resize(occupancy_.size());
+    std::uint32_t running = 0;
+    for (std::size_t w = 0; w < occupancy_.size(); ++w) {
+      occupied_before_[w] = running;
+      running += static_cast<std::uint32_t>(std::popcount(occupancy_[w]));
     }
     build_coarse_distance();
   }
@@ -443,8 +468,12 @@ class FingerWorkspace {
   Eigen::Vector3d coarse_extent_ = Eigen::Vector3d::Zero();
   std::array<std::int64_t, 3> coarse_dims_{0, 0, 0};
   std::vector<double> coarse_distance_;
-  std::vector<std::uint32_t> cells_;
+  // One bit per cell of the dense grid (x fastest): occupied; and per 64-bit word the number of
+  // occupied cells before it.
+  std::vector<std::uint64_t> occupancy_;
+  std::vector<std::uint32_t> occupied_before_;
   std::vector<Voxel> voxels_;
+  std::vector<Eigen::Vector3d> force_directions_;  // voxels_[i].force_direction
   std::vector<Key> keys_;
   std::vector<std::size_t> samples_per_joint_;
 };

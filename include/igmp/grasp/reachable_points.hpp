@@ -56,10 +56,11 @@ struct ReachabilitySettings {
 /// Finds the reachable points of a pointshell for hand poses (thesis section 3.2).
 ///
 /// The query keeps its own copy of the pointshell's points and normals (object frame), bucketed
-/// into ~1 cm cells with bounding spheres. Per finger it composes base_T_object once, rejects the
-/// whole finger when the object's bounding sphere misses the workspace box, then rejects every
-/// cell whose sphere is farther from the occupied voxels than its radius (an O(1) conservative
-/// bound from a coarse distance grid of the workspace), and maps only the remaining points into
+/// into ~1 cm cells, grouped into ~4 cm blocks, both with bounding spheres. Per finger it composes
+/// base_T_object once, rejects the whole finger when the object's bounding sphere misses the
+/// workspace box, then rejects every block, and within the remaining blocks every cell, whose
+/// sphere is farther from the occupied voxels than its radius (an O(1) conservative bound from a
+/// coarse distance grid of the workspace), and maps only the remaining points into
 /// the finger base frame for the O(1) voxel lookup; the normal is rotated only for points inside
 /// an occupied voxel.
 ///
@@ -164,8 +165,8 @@ class ReachablePointQuery {
   }
 
  private:
-  /// Calls `visit(point, voxel)` for every reachable point of finger `finger` in increasing point
-  /// order until `visit` returns false.
+  /// Calls `visit(point, voxel)` for every reachable point of finger `finger`, block by block and
+  /// cell by cell (not in point order), until `visit` returns false.
   template <class Visit>
   void scan(const Eigen::Isometry3d& object_T_hand, std::size_t finger, Visit&& visit) const {
     const FingerWorkspace<H>& workspace = (*workspaces_)[finger];
@@ -178,25 +179,42 @@ class ReachablePointQuery {
     const Eigen::Vector3d center = rotation * center_ + translation;
     if (box.squaredExteriorDistance(center) > radius_ * radius_) return;
     const double cos_max = cos_max_angle_;
-    // Cell-level reject: a cell of points whose bounding sphere stays farther from every
-    // occupied voxel than its radius holds no reachable point (FingerWorkspace::
-    // distance_lower_bound is a conservative O(1) bound).
-    for (std::size_t c = 0; c + 1 < cell_offsets_.size(); ++c) {
-      const Eigen::Vector3d cell_center = rotation * cell_centers_[c] + translation;
-      if (workspace.distance_lower_bound(cell_center) > cell_radii_[c]) continue;
-      for (std::uint32_t k = cell_offsets_[c]; k < cell_offsets_[c + 1]; ++k) {
-        const Eigen::Vector3d p = rotation * cell_points_[k] + translation;
-        const std::uint32_t v = workspace.find_index(p);
-        if (v == FingerWorkspace<H>::kEmpty) continue;
-        const Eigen::Vector3d inward = -(rotation * cell_normals_[k]);
-        if (inward.dot(workspace.voxel(v).force_direction) < cos_max) continue;
-        if (!visit(cell_indices_[k], v)) return;
+    // R p + t as column sums: gcc does not inline Eigen's 3x3 matrix-vector product here, and
+    // the call in the innermost loop cost more than the arithmetic.
+    const Eigen::Vector3d r0 = rotation.col(0), r1 = rotation.col(1), r2 = rotation.col(2);
+    const auto rotate = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+      return r0 * v.x() + r1 * v.y() + r2 * v.z();
+    };
+    // Block- and cell-level rejects: a block or cell of points whose bounding sphere stays
+    // farther from every occupied voxel than its radius holds no reachable point
+    // (FingerWorkspace::distance_lower_bound is a conservative O(1) bound, and every point of
+    // the sphere is at least that bound minus the radius away). Most blocks of a hand pose lie
+    // out of a finger's reach, so most of a pose's cells are never looked at.
+    for (std::size_t b = 0; b + 1 < block_offsets_.size(); ++b) {
+      const Eigen::Vector3d block_center = rotate(block_centers_[b]) + translation;
+      if (workspace.distance_lower_bound(block_center) > block_radii_[b]) continue;
+      for (std::uint32_t c = block_offsets_[b]; c < block_offsets_[b + 1]; ++c) {
+        const Eigen::Vector3d cell_center = rotate(cell_centers_[c]) + translation;
+        if (workspace.distance_lower_bound(cell_center) > cell_radii_[c]) continue;
+        for (std::uint32_t k = cell_offsets_[c]; k < cell_offsets_[c + 1]; ++k) {
+          const Eigen::Vector3d p = rotate(cell_points_[k]) + translation;
+          const std::uint32_t v = workspace.find_index(p);
+          if (v == FingerWorkspace<H>::kEmpty) continue;
+          const Eigen::Vector3d inward = -rotate(cell_normals_[k]);
+          if (inward.dot(workspace.force_direction(v)) < cos_max) continue;
+          if (!visit(cell_indices_[k], v)) return;
+        }
       }
     }
   }
 
+  /// Cells per block edge: blocks of kBlockCells^3 cells (about 4 cm) have bounding spheres of
+  /// their own, tested before their cells'.
+  static constexpr std::int64_t kBlockCells = 4;
+
   /// Buckets the points into cubic cells (about 1 cm, at most 32 per axis), stored cell by cell
-  /// with their bounding spheres, for the cell-level reject of scan().
+  /// with their bounding spheres and grouped into blocks of kBlockCells^3 cells with bounding
+  /// spheres of their own, for the block- and cell-level rejects of scan().
   void build_cells(const Eigen::AlignedBox3d& box) {
     const double edge = std::max({0.01, box.diagonal().maxCoeff() / 32.0, 1e-9});
     std::array<std::int64_t, 3> dims{};
@@ -219,9 +237,24 @@ class ReachablePointQuery {
     std::vector<std::uint32_t> fill(sizes.begin(), sizes.end() - 1);
     for (std::size_t i = 0; i < points_.size(); ++i)
       order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);  // ascending within a cell
+    // The occupied cells, grouped by block (ascending cell index within a block).
+    std::array<std::int64_t, 3> block_dims{};
+    for (int a = 0; a < 3; ++a) block_dims[a] = (dims[a] + kBlockCells - 1) / kBlockCells;
+    const auto block_of = [&](std::size_t c) {
+      const auto i = static_cast<std::int64_t>(c);
+      const std::int64_t x = i % dims[0], y = (i / dims[0]) % dims[1], z = i / (dims[0] * dims[1]);
+      return (x / kBlockCells) +
+             block_dims[0] * ((y / kBlockCells) + block_dims[1] * (z / kBlockCells));
+    };
+    std::vector<std::size_t> occupied;
+    for (std::size_t c = 0; c < count; ++c)
+      if (sizes[c + 1] != sizes[c]) occupied.push_back(c);
+    std::stable_sort(occupied.begin(), occupied.end(),
+                     [&](std::size_t a, std::size_t b) { return block_of(a) < block_of(b); });
     cell_offsets_.assign(1, 0);
-    for (std::size_t c = 0; c < count; ++c) {
-      if (sizes[c + 1] == sizes[c]) continue;
+    block_offsets_.assign(1, 0);
+    for (std::size_t o = 0; o < occupied.size(); ++o) {
+      const std::size_t c = occupied[o];
       Eigen::AlignedBox3d cell_box;
       for (std::uint32_t k = sizes[c]; k < sizes[c + 1]; ++k) cell_box.extend(points_[order[k]]);
       const Eigen::Vector3d center = cell_box.center();
@@ -236,14 +269,28 @@ class ReachablePointQuery {
       cell_centers_.push_back(center);
       cell_radii_.push_back(radius + 1e-9);
       cell_offsets_.push_back(static_cast<std::uint32_t>(cell_points_.size()));
+      if (o + 1 < occupied.size() && block_of(occupied[o + 1]) == block_of(c)) continue;
+      // The block ends here: its points are those of its cells, stored contiguously.
+      const std::uint32_t first = cell_offsets_[block_offsets_.back()];
+      const auto last = static_cast<std::uint32_t>(cell_points_.size());
+      Eigen::AlignedBox3d block_box;
+      for (std::uint32_t k = first; k < last; ++k) block_box.extend(cell_points_[k]);
+      const Eigen::Vector3d block_center = block_box.center();
+      double block_radius = 0.0;
+      for (std::uint32_t k = first; k < last; ++k)
+        block_radius = std::max(block_radius, (cell_points_[k] - block_center).norm());
+      block_centers_.push_back(block_center);
+      block_radii_.push_back(block_radius + 1e-9);
+      block_offsets_.push_back(static_cast<std::uint32_t>(cell_centers_.size()));
     }
   }
 
   const FingerWorkspaces<H>* workspaces_;
-  // Points bucketed by cell (cell c owns [cell_offsets_[c], cell_offsets_[c + 1])).
-  std::vector<Eigen::Vector3d> cell_points_, cell_normals_, cell_centers_;
-  std::vector<double> cell_radii_;
-  std::vector<std::uint32_t> cell_indices_, cell_offsets_;
+  // Points bucketed by cell (cell c owns [cell_offsets_[c], cell_offsets_[c + 1])), cells
+  // grouped by block (block b owns cells [block_offsets_[b], block_offsets_[b + 1])).
+  std::vector<Eigen::Vector3d> cell_points_, cell_normals_, cell_centers_, block_centers_;
+  std::vector<double> cell_radii_, block_radii_;
+  std::vector<std::uint32_t> cell_indices_, cell_offsets_, block_offsets_;
   std::vector<Eigen::Vector3d> points_;
   std::vector<Eigen::Vector3d> normals_;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();

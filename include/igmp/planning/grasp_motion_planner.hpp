@@ -57,7 +57,10 @@ concept ArmHandChecker = StateValidityChecker<C, Q> && MotionValidator<C, Q> &&
 /// with reachable object points of the last call: the PCA feedback of section 4.1.1 needs
 /// ">= 2 fingers reach the object". When the evaluator also offers
 /// `evaluate(object_T_hand, rng, timers)`, it books its reachability and ICR time itself;
-/// otherwise the whole call counts as ICR time.
+/// otherwise the whole call counts as ICR time. When it also offers
+/// `compute_reachable_points(object_T_hand)` (the number of reaching fingers) and
+/// `settings().min_fingers`, the planner tests the fingers' reach before IK
+/// (GraspMotionPlannerSettings::reach_precheck).
 template <class E>
 concept GoalEvaluator = requires(E& e, const Eigen::Isometry3d& object_T_hand, Rng& rng) {
   { e.evaluate(object_T_hand, rng) } -> std::same_as<std::optional<Grasp>>;
@@ -164,6 +167,26 @@ struct GraspMotionPlannerSettings {
   /// for CAP-RRT (1.12 on the free cupboard can, same median) and 0.13-0.80 for PCA-RRT; the
   /// summed time fell by 26 % and 63 %. The sampler's feedback is false for such a pose, as it was.
   bool hand_pose_precheck = true;
+  /// Whether findGoal computes the fingers' reachable object points at the drawn pose before IK
+  /// (our addition), after the open-hand test, when the evaluator offers
+  /// `compute_reachable_points` (see GoalEvaluator). Where fewer than min(2, min_fingers) fingers
+  /// reach the object the pose fails validGoal (Alg. 3) and the sampler feedback's condition
+  /// ">= 2 fingers reach" (section 4.1.1, 2c) whatever the arm does, so IK and the arm check are
+  /// skipped and, before the first goal, the pose is redrawn like one the open-hand test
+  /// rejects; the feedback is false, as it was. validGoal reuses the points. The thesis solves
+  /// IK first (Alg. 2 line 4); every pose this rejects would have been rejected after IK.
+  /// On SpaceJustin's cupboard with obstacles 74 % (can) and 86 % (bottle) of the poses that got
+  /// to validGoal without it reached the object with fewer than 2 fingers, and with it the IK
+  /// failures (mostly poses beyond the arm) fell by 83 % and 91 % (CAP-RRT, seeds 1-20). Full
+  /// protocol paired against the test off (thesis_tables --tables reach, seeds 1-50, README,
+  /// Status), geometric mean of the per-seed time ratios: CAP-RRT 0.91 (cupboard can with
+  /// obstacles) and 0.85 (bottle), 0.92-1.01 on the other cells, summed time 0.90; PCA-RRT
+  /// 0.82-1.02 on six cells but 1.18 on the free cupboard can and 1.30 on the cupboard can with
+  /// obstacles (its first goal comes sooner, from a smaller start tree), summed time 1.13. A
+  /// trade, taken for CAP-RRT's slowest cells. Ending the call at a rejected pose instead of
+  /// redrawing it (before the first goal) gave CAP-RRT 1.02 / 0.82 and PCA-RRT 1.00-1.24 on the
+  /// cupboard cells.
+  bool reach_precheck = true;
   /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
   double min_icr_quality = 1.0;
   /// Roll rule of the hand pose (section 4.1.3).
@@ -543,6 +566,27 @@ class GraspMotionPlanner {
             planner.sampler_.feedback(false);
             if (draw < draws) continue;
             return std::nullopt;
+          }
+        }
+        if constexpr (requires {
+                        planner.evaluator_.compute_reachable_points(object_T_hand);
+                        planner.evaluator_.settings().min_fingers;
+                      }) {
+          if (planner.settings_.reach_precheck) {
+            std::size_t reaching;
+            {
+              auto scope = timers.scope(Phase::kReachability);
+              ++stats().reach_checks;
+              reaching = planner.evaluator_.compute_reachable_points(object_T_hand);
+            }
+            const std::size_t needed =
+                std::min<std::size_t>(2, planner.evaluator_.settings().min_fingers);
+            if (reaching < needed) {
+              ++stats().reach_rejections;
+              planner.sampler_.feedback(false);
+              if (draw < draws) continue;
+              return std::nullopt;
+            }
           }
         }
         break;

@@ -31,6 +31,9 @@ struct GraspPlanStatistics {
   std::uint64_t map_rejections = 0;         ///< hand poses the capability map ruled out (CAP-RRT)
   /// Hand poses whose open hand collides, found before IK (Settings::hand_pose_precheck).
   std::uint64_t hand_pose_rejections = 0;
+  /// Hand poses where fewer than min(2, min_fingers) fingers reach the object, found before IK
+  /// (Settings::reach_precheck).
+  std::uint64_t reach_rejections = 0;
   std::uint64_t ik_calls = 0;
   std::uint64_t ik_failures = 0;
   std::uint64_t ik_calls_retreat = 0;  ///< IK calls of the goal trees' retreat chains
@@ -45,6 +48,7 @@ struct GraspPlanStatistics {
   std::uint64_t state_checks = 0;       ///< single-state validity checks
   std::uint64_t motion_checks = 0;      ///< motion-validator calls
   std::uint64_t hand_pose_checks = 0;   ///< open-hand checks before IK (hand_pose_precheck)
+  std::uint64_t reach_checks = 0;       ///< finger-reach tests before IK (reach_precheck)
   double best_icr_quality = 0.0;        ///< highest Q_ICR among the goals found
   double seconds_total = 0.0;           ///< wall time of solve()
   double seconds_to_first_goal = -1.0;  ///< -1 when no goal was found
