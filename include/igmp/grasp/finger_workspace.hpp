@@ -6,8 +6,8 @@
 /// voxel of the finger base frame. Each occupied voxel keeps one sample: its fingertip position,
 /// the ideal force direction f and the joint values, so the map doubles as the inverse-kinematics
 /// look-up table the thesis describes ("this representation serves also as an inverse kinematics
-/// look-up table"). Lookup is O(1): a dense index grid over the finger's bounding box points into a
-/// compact voxel array.
+/// look-up table"). Lookup is O(1): a dense occupancy bit grid over the finger's bounding box,
+/// with running counts, gives the index into a compact voxel array (a voxel's rank).
 #pragma once
 
 #include <Eigen/Core>
@@ -313,9 +313,9 @@ class FingerWorkspace {
     if (static_cast<double>(dims_[0]) * static_cast<double>(dims_[1]) *
             static_cast<double>(dims_[2]) >
         static_cast<double>(std::uint32_t{1} << 30))
-      throw InvalidArgumentError(
-          "settings.resolution",
-          std::to_string(resolution_) + " m is too fine: the index grid would exceed 2^30 cells");
+      throw InvalidArgumentError("settings.resolution",
+                                 std::to_string(resolution_) +
+                                     " m is too fine: the occupancy grid would exceed 2^30 cells");
     origin_ = Eigen::Vector3d(static_cast<double>(lo[0]), static_cast<double>(lo[1]),
                               static_cast<double>(lo[2])) *
               resolution_;
