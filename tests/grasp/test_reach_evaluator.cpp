@@ -217,6 +217,9 @@ void check_object(const igmp::Pointshell& shell, double radius, std::size_t min_
     const auto grasp = evaluator.evaluate(pose, rng);
     const auto& report = evaluator.last_report();
     EXPECT_EQ(report.reaching_fingers, evaluator.reaching_fingers(pose));
+    // The planner's reach test before IK counts up to min(2, min_fingers).
+    EXPECT_EQ(evaluator.reaching_fingers(pose, 2),
+              std::min<std::size_t>(report.reaching_fingers, 2));
     EXPECT_GE(report.reaching_fingers, 3u);
     if (!grasp) {
       EXPECT_NE(report.outcome, igmp::GraspEvaluation::kValid);
@@ -285,33 +288,6 @@ TEST(ReachEvaluator, DeterministicForAFixedSeed) {
   EXPECT_GE(valid, 1u);
 }
 
-// The planner's reach test before IK (GraspMotionPlannerSettings::reach_precheck):
-// compute_reachable_points() counts what the query's early-exit count finds, and an evaluate()
-// after it, of the same pose or of another, gives exactly what a fresh evaluator gives.
-TEST(ReachEvaluator, ReachablePointsComputedBeforehandChangeNoResult) {
-  const auto s = settings();
-  GraspEvaluator<Hand> fresh(hand(), workspaces(), can(), s),
-      reused(hand(), workspaces(), can(), s);
-  const Eigen::Isometry3d far = side_pose(0.5, 0.5 * std::numbers::pi, 0.0);
-  igmp::Rng rng_fresh(5), rng_reused(5);
-  std::size_t valid = 0;
-  for (const auto& pose : side_poses(0.033 + 0.14)) {
-    const std::size_t reaching = reused.compute_reachable_points(pose);
-    EXPECT_EQ(reaching, fresh.reaching_fingers(pose));
-    EXPECT_EQ(reaching, reused.last_reachable_points().reaching_fingers());
-    const auto ga = fresh.evaluate(pose, rng_fresh);
-    const auto gb = reused.evaluate(pose, rng_reused);
-    valid += expect_same_evaluation(ga, fresh, gb, reused) ? 1u : 0u;
-    // Points computed for another pose are not taken for this one: the far pose reaches
-    // nothing, and the grasp is found all the same.
-    EXPECT_EQ(reused.compute_reachable_points(far), 0u);
-    const auto gc = fresh.evaluate(pose, rng_fresh);
-    const auto gd = reused.evaluate(pose, rng_reused);
-    expect_same_evaluation(gc, fresh, gd, reused);
-  }
-  EXPECT_GE(valid, 1u);
-}
-
 TEST(ReachEvaluator, MinimumIcrQualityAndFingerCountAreEnforced) {
   const Eigen::Isometry3d pose = side_pose(0.033 + 0.14, 0.5 * std::numbers::pi, 0.0);
   auto s = settings();
@@ -369,7 +345,7 @@ TEST(ReachEvaluator, BadInputThrows) {
   bad.translation().x() = std::nan("");
   EXPECT_EQ(igmp::test::thrown_argument([&] { (void)evaluator.evaluate(bad, rng); }),
             "object_T_hand");
-  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)evaluator.compute_reachable_points(bad); }),
+  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)evaluator.reaching_fingers(bad, 2); }),
             "object_T_hand");
 }
 

@@ -248,6 +248,9 @@ TEST(ReachPoints, MatchesBruteForceScanOfTheVoxelMap) {
     }
     EXPECT_EQ(out.reaching_fingers(), reaching);
     EXPECT_EQ(query.count_reaching_fingers(object_T_hand), reaching);
+    for (std::size_t enough = 0; enough <= workspaces.finger_count() + 1; ++enough)
+      EXPECT_EQ(query.count_reaching_fingers(object_T_hand, enough), std::min(reaching, enough))
+          << "enough " << enough;
   }
   EXPECT_GT(total, 50u) << "the test cloud should reach some voxels";
 }

@@ -227,35 +227,23 @@ class GraspEvaluator {
   /// Reachable points of the last evaluate().
   [[nodiscard]] const ReachablePoints& last_reachable_points() const noexcept { return reachable_; }
 
-  /// Number of fingers that reach at least one point at `object_T_hand` (cheap: each finger's
-  /// scan stops at its first reachable point). The feedback of the PCA sampler (section 4.1.1).
-  [[nodiscard]] std::size_t reaching_fingers(const Eigen::Isometry3d& object_T_hand) const {
-    return query_.count_reaching_fingers(object_T_hand);
-  }
-
-  /// Step 1 of evaluate() alone: the reachable points of every finger at `object_T_hand`
-  /// (validated; throws InvalidArgumentError when not a proper pose), kept in
-  /// last_reachable_points(). Returns how many fingers reach at least one point. The next
-  /// evaluate(), if it is of the same pose, reuses the points instead of computing them again
-  /// (the planner's test before IK, GraspMotionPlannerSettings::reach_precheck).
-  std::size_t compute_reachable_points(const Eigen::Isometry3d& object_T_hand) {
-    reachable_pose_valid_ = false;
-    query_.compute(object_T_hand, reachable_);
-    reachable_pose_ = object_T_hand;
-    reachable_pose_valid_ = true;
-    return reachable_.reaching_fingers();
+  /// Number of fingers that reach at least one point at `object_T_hand` (validated; throws
+  /// InvalidArgumentError when not a proper pose), counted up to `enough` (cheap: each finger's
+  /// scan stops at its first reachable point, the count at `enough`). The feedback of the PCA
+  /// sampler (section 4.1.1) and the planner's test before IK
+  /// (GraspMotionPlannerSettings::reach_precheck).
+  [[nodiscard]] std::size_t reaching_fingers(
+      const Eigen::Isometry3d& object_T_hand,
+      std::size_t enough = std::numeric_limits<std::size_t>::max()) const {
+    return query_.count_reaching_fingers(object_T_hand, enough);
   }
 
   /// Alg. 3 validGoal for `object_T_hand` (validated; throws InvalidArgumentError when not a
-  /// proper pose). Returns the grasp, or nullopt with the reason in last_report(). Same rng
-  /// state and inputs give the same result, with or without a compute_reachable_points() of the
-  /// pose before.
+  /// proper pose). Returns the grasp, or nullopt with the reason in last_report().
   std::optional<Grasp> evaluate(const Eigen::Isometry3d& object_T_hand,
                                 std::uniform_random_bit_generator auto& rng) {
     report_ = GraspEvaluationReport{};
-    if (!(reachable_pose_valid_ && reachable_pose_.matrix() == object_T_hand.matrix()))
-      query_.compute(object_T_hand, reachable_);  // validates the pose
-    reachable_pose_valid_ = false;
+    query_.compute(object_T_hand, reachable_);  // validates the pose
     const std::size_t n = workspaces_->finger_count();
     report_.reaching_fingers = reachable_.reaching_fingers();
     if (report_.reaching_fingers < settings_.min_fingers)
@@ -586,9 +574,6 @@ class GraspEvaluator {
   // Per-evaluation buffers (capacity reused).
   GraspEvaluationReport report_;
   ReachablePoints reachable_;
-  // The pose reachable_ was computed for by compute_reachable_points(), while not yet evaluated.
-  Eigen::Isometry3d reachable_pose_ = Eigen::Isometry3d::Identity();
-  bool reachable_pose_valid_ = false;
   std::vector<std::size_t> active_;
   std::vector<std::uint32_t> current_, trial_, chosen_;
   std::vector<Wrench> wrenches_, shrunk_, normal_wrenches_;

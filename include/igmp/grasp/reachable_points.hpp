@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <string>
@@ -101,8 +102,7 @@ class ReachablePointQuery {
       normals_[i] /= length;  // unit normals keep the hot loop free of square roots
       box.extend(points_[i]);
     }
-    center_ = box.center();
-    for (const Eigen::Vector3d& p : points_) radius_ = std::max(radius_, (p - center_).norm());
+    object_sphere_ = bounding_sphere(points_);
     build_cells(box);
   }
 
@@ -140,12 +140,15 @@ class ReachablePointQuery {
     }
   }
 
-  /// Number of fingers that reach at least one point for `object_T_hand` (validated); stops each
-  /// finger's scan at its first reachable point, so it is cheaper than `compute`.
-  [[nodiscard]] std::size_t count_reaching_fingers(const Eigen::Isometry3d& object_T_hand) const {
+  /// Number of fingers that reach at least one point for `object_T_hand` (validated), counted
+  /// up to `enough`: min(reaching fingers, enough). Stops each finger's scan at its first
+  /// reachable point and the count at `enough`, so it is cheaper than `compute`.
+  [[nodiscard]] std::size_t count_reaching_fingers(
+      const Eigen::Isometry3d& object_T_hand,
+      std::size_t enough = std::numeric_limits<std::size_t>::max()) const {
     require_valid_pose(object_T_hand, "object_T_hand");
     std::size_t reaching = 0;
-    for (std::size_t i = 0; i < workspaces_->finger_count(); ++i) {
+    for (std::size_t i = 0; i < workspaces_->finger_count() && reaching < enough; ++i) {
       bool found = false;
       scan(object_T_hand, i, [&](std::uint32_t, std::uint32_t) {
         found = true;
@@ -176,8 +179,8 @@ class ReachablePointQuery {
     const Eigen::Vector3d translation = base_T_object.translation();
     // Whole-finger reject: the object's bounding sphere against the workspace box.
     const Eigen::AlignedBox3d box = workspace.bounding_box();
-    const Eigen::Vector3d center = rotation * center_ + translation;
-    if (box.squaredExteriorDistance(center) > radius_ * radius_) return;
+    const Eigen::Vector3d center = rotation * object_sphere_.center + translation;
+    if (box.squaredExteriorDistance(center) > object_sphere_.radius * object_sphere_.radius) return;
     const double cos_max = cos_max_angle_;
     // R p + t as column sums: gcc does not inline Eigen's 3x3 matrix-vector product here, and
     // the call in the innermost loop cost more than the arithmetic.
@@ -206,6 +209,24 @@ class ReachablePointQuery {
         }
       }
     }
+  }
+
+  /// A sphere holding a set of points: centred on their bounding box, radius the largest distance
+  /// to it plus 1e-9 (so rounding in the rotated centre cannot reject a point on the sphere).
+  struct BoundingSphere {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+  };
+  [[nodiscard]] static BoundingSphere bounding_sphere(std::span<const Eigen::Vector3d> points) {
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& p : points) box.extend(p);
+    BoundingSphere sphere;
+    if (points.empty()) return sphere;
+    sphere.center = box.center();
+    for (const Eigen::Vector3d& p : points)
+      sphere.radius = std::max(sphere.radius, (p - sphere.center).norm());
+    sphere.radius += 1e-9;
+    return sphere;
   }
 
   /// Cells per block edge: blocks of kBlockCells^3 cells (about 4 cm) have bounding spheres of
@@ -255,32 +276,23 @@ class ReachablePointQuery {
     block_offsets_.assign(1, 0);
     for (std::size_t o = 0; o < occupied.size(); ++o) {
       const std::size_t c = occupied[o];
-      Eigen::AlignedBox3d cell_box;
-      for (std::uint32_t k = sizes[c]; k < sizes[c + 1]; ++k) cell_box.extend(points_[order[k]]);
-      const Eigen::Vector3d center = cell_box.center();
-      double radius = 0.0;
+      const std::size_t cell_first = cell_points_.size();
       for (std::uint32_t k = sizes[c]; k < sizes[c + 1]; ++k) {
         const std::uint32_t i = order[k];
-        radius = std::max(radius, (points_[i] - center).norm());
         cell_points_.push_back(points_[i]);
         cell_normals_.push_back(normals_[i]);
         cell_indices_.push_back(i);
       }
-      cell_centers_.push_back(center);
-      cell_radii_.push_back(radius + 1e-9);
+      const BoundingSphere cell = bounding_sphere(std::span(cell_points_).subspan(cell_first));
+      cell_centers_.push_back(cell.center);
+      cell_radii_.push_back(cell.radius);
       cell_offsets_.push_back(static_cast<std::uint32_t>(cell_points_.size()));
       if (o + 1 < occupied.size() && block_of(occupied[o + 1]) == block_of(c)) continue;
       // The block ends here: its points are those of its cells, stored contiguously.
-      const std::uint32_t first = cell_offsets_[block_offsets_.back()];
-      const auto last = static_cast<std::uint32_t>(cell_points_.size());
-      Eigen::AlignedBox3d block_box;
-      for (std::uint32_t k = first; k < last; ++k) block_box.extend(cell_points_[k]);
-      const Eigen::Vector3d block_center = block_box.center();
-      double block_radius = 0.0;
-      for (std::uint32_t k = first; k < last; ++k)
-        block_radius = std::max(block_radius, (cell_points_[k] - block_center).norm());
-      block_centers_.push_back(block_center);
-      block_radii_.push_back(block_radius + 1e-9);
+      const std::size_t block_first = cell_offsets_[block_offsets_.back()];
+      const BoundingSphere block = bounding_sphere(std::span(cell_points_).subspan(block_first));
+      block_centers_.push_back(block.center);
+      block_radii_.push_back(block.radius);
       block_offsets_.push_back(static_cast<std::uint32_t>(cell_centers_.size()));
     }
   }
@@ -293,8 +305,7 @@ class ReachablePointQuery {
   std::vector<std::uint32_t> cell_indices_, cell_offsets_, block_offsets_;
   std::vector<Eigen::Vector3d> points_;
   std::vector<Eigen::Vector3d> normals_;
-  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
-  double radius_ = 0.0;
+  BoundingSphere object_sphere_;
   double cos_max_angle_ = std::cos(std::numbers::pi / 4.0);
 };
 

@@ -58,8 +58,8 @@ concept ArmHandChecker = StateValidityChecker<C, Q> && MotionValidator<C, Q> &&
 /// ">= 2 fingers reach the object". When the evaluator also offers
 /// `evaluate(object_T_hand, rng, timers)`, it books its reachability and ICR time itself;
 /// otherwise the whole call counts as ICR time. When it also offers
-/// `compute_reachable_points(object_T_hand)` (the number of reaching fingers) and
-/// `settings().min_fingers`, the planner tests the fingers' reach before IK
+/// `reaching_fingers(object_T_hand, enough)` (the number of reaching fingers, counted up to
+/// `enough`) and `settings().min_fingers`, the planner tests the fingers' reach before IK
 /// (GraspMotionPlannerSettings::reach_precheck).
 template <class E>
 concept GoalEvaluator = requires(E& e, const Eigen::Isometry3d& object_T_hand, Rng& rng) {
@@ -167,13 +167,17 @@ struct GraspMotionPlannerSettings {
   /// for CAP-RRT (1.12 on the free cupboard can, same median) and 0.13-0.80 for PCA-RRT; the
   /// summed time fell by 26 % and 63 %. The sampler's feedback is false for such a pose, as it was.
   bool hand_pose_precheck = true;
-  /// Whether findGoal computes the fingers' reachable object points at the drawn pose before IK
-  /// (our addition), after the open-hand test, when the evaluator offers
-  /// `compute_reachable_points` (see GoalEvaluator). Where fewer than min(2, min_fingers) fingers
-  /// reach the object the pose fails validGoal (Alg. 3) and the sampler feedback's condition
-  /// ">= 2 fingers reach" (section 4.1.1, 2c) whatever the arm does, so IK and the arm check are
-  /// skipped and, before the first goal, the pose is redrawn like one the open-hand test
-  /// rejects; the feedback is false, as it was. validGoal reuses the points. The thesis solves
+  /// Whether findGoal tests the fingers' reach at the drawn pose before IK (our addition), after
+  /// the open-hand test, when the evaluator offers `reaching_fingers(pose, enough)` (see
+  /// GoalEvaluator). Where fewer than min(2, min_fingers) fingers reach the object the pose fails
+  /// validGoal (Alg. 3) and the sampler feedback's condition ">= 2 fingers reach" (section 4.1.1,
+  /// 2c) whatever the arm does, so IK and the arm check are skipped and, before the first goal,
+  /// the pose is redrawn like one the open-hand test rejects; the feedback is false, as it was.
+  /// The test only counts (each finger's scan stops at its first reachable point, the count at
+  /// min(2, min_fingers)); validGoal computes the points in full. Computing them in full here
+  /// and reusing them in validGoal was slower: on the cupboard with obstacles (CAP-RRT, seeds
+  /// 1-20) 31 % of the poses tested pass, and 31 % of those get past IK and the arm check to
+  /// validGoal. The thesis solves
   /// IK first (Alg. 2 line 4); every pose this rejects would have been rejected after IK.
   /// On SpaceJustin's cupboard with obstacles 74 % (can) and 86 % (bottle) of the poses that got
   /// to validGoal without it reached the object with fewer than 2 fingers, and with it the IK
@@ -569,18 +573,20 @@ class GraspMotionPlanner {
           }
         }
         if constexpr (requires {
-                        planner.evaluator_.compute_reachable_points(object_T_hand);
+                        {
+                          planner.evaluator_.reaching_fingers(object_T_hand, std::size_t{2})
+                          } -> std::convertible_to<std::size_t>;
                         planner.evaluator_.settings().min_fingers;
                       }) {
           if (planner.settings_.reach_precheck) {
+            const std::size_t needed =
+                std::min<std::size_t>(2, planner.evaluator_.settings().min_fingers);
             std::size_t reaching;
             {
               auto scope = timers.scope(Phase::kReachability);
               ++stats().reach_checks;
-              reaching = planner.evaluator_.compute_reachable_points(object_T_hand);
+              reaching = planner.evaluator_.reaching_fingers(object_T_hand, needed);
             }
-            const std::size_t needed =
-                std::min<std::size_t>(2, planner.evaluator_.settings().min_fingers);
             if (reaching < needed) {
               ++stats().reach_rejections;
               planner.sampler_.feedback(false);

@@ -14,8 +14,10 @@
 ///    the hand (finger-finger, finger-palm) depend only on the finger joints, so their verdict is
 ///    computed once per finger setting and cached.
 /// Transforms are computed once per state, checks stop at the first contact, and nothing is
-/// allocated per call. Every object keeps a tight AABB (detail::TightObject), since FCL's default
-/// AABB of a rotated object is the cube around its bounding sphere.
+/// allocated per call. Step 2 asks the static tree once per group (hand, arm) with the group's
+/// union box and tests the few static objects it returns against each body's box. Every object
+/// keeps a tight AABB (detail::TightObject), since FCL's default AABB of a rotated object is the
+/// cube around its bounding sphere.
 ///
 /// Threading: thread-compatible, not thread-safe. A checker caches poses and counters, so use one
 /// checker per thread (constructing one costs about a millisecond with simple geometry).
@@ -308,27 +310,20 @@ class SpaceJustinChecker {
     std::chrono::steady_clock::time_point start_;
   };
 
-  /// State shared with the broad-phase callback.
-  struct BroadPhaseQuery {
-    const SpaceJustinChecker* self = nullptr;
-    ::fcl::CollisionRequestd request;
-    ::fcl::CollisionResultd result;
-    bool collided = false;
+  /// A static-tree query for a group's union box: the probe and the static objects found.
+  struct CandidateQuery {
+    detail::BoxProbe probe;
+    std::vector<const detail::TightObject*> found;
   };
 
-  static bool broad_phase_callback(::fcl::CollisionObjectd* a, ::fcl::CollisionObjectd* b,
-                                   void* data) {
-    auto* query = static_cast<BroadPhaseQuery*>(data);
-    const auto* ia = static_cast<const Info*>(a->getUserData());
-    const auto* ib = static_cast<const Info*>(b->getUserData());
-    if (ia->body >= 0 && ib->body >= 0 &&
-        query->self->model_.allowed(static_cast<std::size_t>(ia->body),
-                                    static_cast<std::size_t>(ib->body)))
-      return false;
-    query->result.clear();
-    ::fcl::collide(a, b, query->request, query->result);
-    query->collided = query->result.isCollision();
-    return query->collided;  // true stops the traversal: first contact is enough
+  /// Broad-phase callback of CandidateQuery: collects every static object the probe's box
+  /// overlaps (every object in the static trees is a TightObject).
+  static bool collect_candidate(::fcl::CollisionObjectd* a, ::fcl::CollisionObjectd* b,
+                                void* data) {
+    auto* query = static_cast<CandidateQuery*>(data);
+    const ::fcl::CollisionObjectd* found = a == &query->probe ? b : a;
+    query->found.push_back(static_cast<const detail::TightObject*>(found));
+    return false;  // keep collecting
   }
 
   void validate_fingers(const FingerSet& fingers, const std::string& argument) const {
@@ -421,6 +416,7 @@ class SpaceJustinChecker {
               [&](std::size_t a, std::size_t b) { return arm_link(a) > arm_link(b); });
     moving_objects_ = hand_objects_;
     moving_objects_.insert(moving_objects_.end(), arm_objects_.begin(), arm_objects_.end());
+    candidates_.found.reserve(std::max(statics.size(), hand_statics.size()));
     static_tree_ = std::make_unique<::fcl::DynamicAABBTreeCollisionManagerd>();
     static_tree_->registerObjects(statics);
     static_tree_->setup();
@@ -492,35 +488,57 @@ class SpaceJustinChecker {
 
   [[nodiscard]] bool narrow_phase(const ::fcl::CollisionObjectd& a,
                                   const ::fcl::CollisionObjectd& b) {
-    query_.result.clear();
-    ::fcl::collide(&a, &b, query_.request, query_.result);
-    return query_.result.isCollision();
+    result_.clear();
+    ::fcl::collide(&a, &b, request_, result_);
+    return result_.isCollision();
   }
 
-  /// Object o against the static world; a hand object in an open-hand query (kForbidden) sees
-  /// the obstacles grown by hand_obstacle_padding.
-  [[nodiscard]] bool touches_static(std::size_t o, ObjectContact contact) {
-    query_.collided = false;
-    const bool margin =
-        hand_static_tree_ && is_hand_object_[o] && contact == ObjectContact::kForbidden;
-    (margin ? hand_static_tree_ : static_tree_)
-        ->collide(objects_[o].get(), &query_, &broad_phase_callback);
-    return query_.collided;
+  /// Whether an object of `group` (as last placed) touches the static world; `hand_margin`: the
+  /// hand's static tree, with the obstacles grown by hand_obstacle_padding. One tree query with
+  /// the group's union box finds the static objects near the group (usually none or a few);
+  /// only those are tested against each object's box, then narrow phase. The pairs reaching
+  /// the narrow phase are exactly those a tree query per object would report (every box the
+  /// union holds overlaps what it overlaps), at one traversal per group instead of per object.
+  [[nodiscard]] bool group_touches_static(std::span<const std::size_t> group, bool hand_margin) {
+    if (group.empty()) return false;
+    detail::Aabb bounds = objects_[group.front()]->box();
+    for (const std::size_t o : group.subspan(1)) bounds.extend(objects_[o]->box());
+    candidates_.probe.set_box(bounds);
+    candidates_.found.clear();
+    (hand_margin ? hand_static_tree_ : static_tree_)
+        ->collide(&candidates_.probe, &candidates_, &collect_candidate);
+    for (const detail::TightObject* other : candidates_.found) {
+      const int other_body = static_cast<const Info*>(other->getUserData())->body;
+      for (const std::size_t o : group) {
+        if (other_body >= 0 && model_.allowed(static_cast<std::size_t>(infos_[o].body),
+                                              static_cast<std::size_t>(other_body)))
+          continue;
+        if (objects_[o]->box().overlaps(other->box()) && narrow_phase(*objects_[o], *other))
+          return true;
+      }
+    }
+    return false;
+  }
+
+  /// The hand's static tree in a query with `contact`: open-hand queries (kForbidden) see the
+  /// obstacles grown by hand_obstacle_padding, when there is a margin.
+  [[nodiscard]] bool hand_margin(ObjectContact contact) const {
+    return hand_static_tree_ != nullptr && contact == ObjectContact::kForbidden;
   }
 
   /// What placed_hand_touches() tests the hand against.
   enum class HandTargets { kEnvironment, kObject, kEnvironmentAndObject };
 
   /// Whether a body of the hand, as last placed, touches the static world (with the hand margin)
-  /// or the target object (`contact` decides which bodies count there), as `targets` asks; each
-  /// body is tested against both before the next one.
+  /// or the target object (`contact` decides which bodies count there), as `targets` asks: the
+  /// static world first (one group query), then the object body by body.
   [[nodiscard]] bool placed_hand_touches(HandTargets targets, ObjectContact contact) {
-    const bool environment = targets != HandTargets::kObject;
-    const bool object = targets != HandTargets::kEnvironment;
-    for (const std::size_t o : hand_objects_)
-      if ((environment && touches_static(o, ObjectContact::kForbidden)) ||
-          (object && touches_object(o, contact)))
-        return true;
+    if (targets != HandTargets::kObject &&
+        group_touches_static(hand_objects_, hand_margin(ObjectContact::kForbidden)))
+      return true;
+    if (targets != HandTargets::kEnvironment)
+      for (const std::size_t o : hand_objects_)
+        if (touches_object(o, contact)) return true;
     return false;
   }
 
@@ -550,8 +568,9 @@ class SpaceJustinChecker {
     if (hand_self_collision_) return false;
     place_arm(q);
     place_hand(world_T_hand_, f);
-    for (const std::size_t o : moving_objects_)
-      if (touches_static(o, contact)) return false;
+    if (group_touches_static(hand_objects_, hand_margin(contact)) ||
+        group_touches_static(arm_objects_, false))
+      return false;
     for (const std::size_t o : moving_objects_)
       if (touches_object(o, contact)) return false;
     return !pairs_collide(arm_pairs_);
@@ -587,7 +606,9 @@ class SpaceJustinChecker {
   std::unique_ptr<::fcl::DynamicAABBTreeCollisionManagerd> static_tree_;
   std::unique_ptr<::fcl::DynamicAABBTreeCollisionManagerd> hand_static_tree_;  // hand margin
   bool hand_self_collision_ = false;
-  BroadPhaseQuery query_{this, {}, {}, false};
+  CandidateQuery candidates_;
+  ::fcl::CollisionRequestd request_;
+  ::fcl::CollisionResultd result_;
   Statistics statistics_;
 };
 

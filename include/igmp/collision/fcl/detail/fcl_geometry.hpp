@@ -92,6 +92,11 @@ struct Aabb {
     return (lower.array() <= other.upper.array()).all() &&
            (other.lower.array() <= upper.array()).all();
   }
+  /// Grows the box to hold `other` too.
+  void extend(const Aabb& other) {
+    lower = lower.cwiseMin(other.lower);
+    upper = upper.cwiseMax(other.upper);
+  }
 };
 
 /// Tight world AABB of a shape with local bounds `b` at pose `world_T_shape`.
@@ -138,6 +143,18 @@ class TightObject : public ::fcl::CollisionObjectd {
  private:
   LocalBounds bounds_;
   Aabb box_;
+};
+
+/// A broad-phase probe: a collision object whose AABB is set directly (the union box of a group
+/// of objects), used to ask an FCL broad-phase manager which of its objects' AABBs overlap that
+/// box. Never passed to a narrow-phase test.
+class BoxProbe : public ::fcl::CollisionObjectd {
+ public:
+  BoxProbe() : ::fcl::CollisionObjectd(std::make_shared<::fcl::Sphered>(1e-3)) {}
+  void set_box(const Aabb& box) {
+    aabb.min_ = box.lower;
+    aabb.max_ = box.upper;
+  }
 };
 
 }  // namespace igmp::fcl_backend::detail
