@@ -142,7 +142,10 @@ KinematicTree spatial_chain() {
   fixed.parent_T_joint = origin;
   tree.add_joint(fixed, "mount");
   tree.add_joint(revolute("a", 1, translation(0, 0, 0.2), Eigen::Vector3d(0, 1, 1)), "l1");
-  tree.add_joint(revolute("b", 2, translation(0.3, 0, 0), Eigen::Vector3d::UnitZ()), "l2");
+  // A DH-style twist Rx(0.7) before joint b (SerialChain's cheaper x-rotation step).
+  Eigen::Isometry3d twisted = translation(0.3, 0, 0);
+  twisted.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()));
+  tree.add_joint(revolute("b", 2, twisted, Eigen::Vector3d::UnitZ()), "l2");
   Joint slide;
   slide.name = "slide";
   slide.type = JointType::kPrismatic;

@@ -58,6 +58,9 @@ class SerialChain {
       step.axis = joint.axis;
       step.type = joint.type;
       step.z_axis = joint.axis == Eigen::Vector3d::UnitZ();
+      const Eigen::Matrix3d& m = step.rotation;
+      step.about_x =
+          m(0, 0) == 1.0 && m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 0) == 0.0 && m(2, 0) == 0.0;
       if (joint.type != JointType::kFixed) {
         if (*tree.variable_of(link - 1) != static_cast<std::size_t>(movable))
           throw InvalidArgumentError("tree", "joint '" + joint.name + "' is not variable " +
@@ -137,7 +140,8 @@ class SerialChain {
     Eigen::Vector3d axis;
     JointType type = JointType::kFixed;
     int variable = -1;
-    bool z_axis = false;  // the common case gets a cheaper rotation
+    bool z_axis = false;   // the common case gets a cheaper rotation
+    bool about_x = false;  // rotation is Rx(alpha) (a DH twist, or the identity)
   };
 
   static Eigen::Isometry3d make_pose(const Eigen::Matrix3d& r, const Eigen::Vector3d& p) {
@@ -152,7 +156,16 @@ class SerialChain {
   static void advance(const Step& step, const Configuration& q, Eigen::Matrix3d& r,
                       Eigen::Vector3d& p) {
     p += r * step.translation;
-    r = r * step.rotation;
+    if (step.about_x) {
+      // r * Rx(alpha) keeps r's x column and mixes y and z: the general product's other terms
+      // are products with exact zeros, so the result is the same (bit for bit without FMA
+      // contraction), at a third of the work.
+      const Eigen::Vector3d y = r.col(1), z = r.col(2);
+      r.col(1) = y * step.rotation(1, 1) + z * step.rotation(2, 1);
+      r.col(2) = y * step.rotation(1, 2) + z * step.rotation(2, 2);
+    } else {
+      r = r * step.rotation;
+    }
     if (step.type == JointType::kFixed) return;
     const double value = q(step.variable);
     if (step.type == JointType::kPrismatic) {
