@@ -183,13 +183,13 @@ struct GraspMotionPlannerSettings {
   /// to validGoal without it reached the object with fewer than 2 fingers, and with it the IK
   /// failures (mostly poses beyond the arm) fell by 83 % and 91 % (CAP-RRT, seeds 1-20). Full
   /// protocol paired against the test off (thesis_tables --tables reach, seeds 1-50, README,
-  /// Status), geometric mean of the per-seed time ratios: CAP-RRT 0.91 (cupboard can with
-  /// obstacles) and 0.85 (bottle), 0.92-1.01 on the other cells, summed time 0.90; PCA-RRT
-  /// 0.82-1.02 on six cells but 1.18 on the free cupboard can and 1.30 on the cupboard can with
-  /// obstacles (its first goal comes sooner, from a smaller start tree), summed time 1.13. A
-  /// trade, taken for CAP-RRT's slowest cells. Ending the call at a rejected pose instead of
-  /// redrawing it (before the first goal) gave CAP-RRT 1.02 / 0.82 and PCA-RRT 1.00-1.24 on the
-  /// cupboard cells.
+  /// Status, session 14's code), geometric mean of the per-seed time ratios: CAP-RRT 0.85
+  /// (cupboard can with obstacles) and 0.79 (bottle), 0.93-1.00 on the other cells, summed time
+  /// 0.86; PCA-RRT 0.80-1.01 on six cells but 1.19 on the free cupboard can and 1.29 on the
+  /// cupboard can with obstacles (its first goal comes sooner, from a smaller start tree), summed
+  /// time 1.19. A trade, taken for CAP-RRT's slowest cells. Ending the call at a rejected pose
+  /// instead of redrawing it (before the first goal) gave CAP-RRT 1.02 / 0.82 and PCA-RRT
+  /// 1.00-1.24 on the cupboard cells (session 13's code).
   bool reach_precheck = true;
   /// minICRquality of Alg. 3: the smallest Q_ICR (eq. 3.1) a goal may have.
   double min_icr_quality = 1.0;
