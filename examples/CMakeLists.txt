@@ -3,4 +3,8 @@ foreach(source ${igmp_example_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE igmp::fcl igmp::urdf igmp::yaml igmp_warnings)
+  if(TARGET igmp::mesh)  # object meshes in OBJ, PLY and more besides STL
+    target_link_libraries(${name} PRIVATE igmp::mesh)
+    target_compile_definitions(${name} PRIVATE IGMP_EXAMPLES_WITH_MESH)
+  endif()
 endforeach()

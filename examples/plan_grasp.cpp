@@ -6,12 +6,14 @@
 //              [--time-limit 30] [--geometry simple|detailed] [--output result.json]
 //              [--map PATH] [--quiet]
 //   plan_grasp --robot R.urdf --hand R.hand.yaml --scene S.yaml [--planner ...] [--seed ...]
+//   plan_grasp --scene examples/robots/iiwa14/scenes/tabletop-mug.yaml  (the robot next to it)
 //
 // Prints a summary (status, time, grasp quality, region sizes, path length, phase split) and
 // writes the path, the grasp, its contacts and regions, and the statistics as JSON.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -19,6 +21,9 @@
 #include <type_traits>
 #include <vector>
 
+#ifdef IGMP_EXAMPLES_WITH_MESH
+#include "igmp/io/mesh/mesh_file.hpp"
+#endif
 #include "igmp/io/plan_json.hpp"
 #include "igmp/io/robot_files.hpp"
 #include "igmp/io/yaml/scene_yaml.hpp"
@@ -57,12 +62,35 @@ void print_usage() {
                "  --quiet            no progress display\n"
                "  --robot FILE       a robot's URDF (with --hand and --scene: plan for it)\n"
                "  --hand FILE        its hand file (arm and hand groups, YAML)\n"
-               "  --scene FILE       the scene file (obstacles, object, start; YAML)\n";
+               "  --scene FILE       the scene file (obstacles, object, start; YAML); alone, the\n"
+               "                     robot is the .urdf and .hand.yaml in the folder above it\n";
 }
 
 [[noreturn]] void fail_usage(const std::string& message) {
   std::cerr << "plan_grasp: " << message << "\n(run with --help for the options)\n";
   std::exit(2);
+}
+
+/// --scene alone: the robot is the one URDF and hand file in the folder above the scene's
+/// (the layout of examples/robots/<robot>/scenes/).
+void find_robot_files(Options& options) {
+  namespace fs = std::filesystem;
+  const fs::path robot_dir = fs::absolute(options.scene).parent_path().parent_path();
+  std::vector<fs::path> urdfs, hands;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(robot_dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.ends_with(".hand.yaml"))
+      hands.push_back(entry.path());
+    else if (name.ends_with(".urdf"))
+      urdfs.push_back(entry.path());
+  }
+  if (urdfs.size() != 1 || hands.size() != 1)
+    fail_usage("--scene without --robot and --hand needs exactly one .urdf and one .hand.yaml in " +
+               robot_dir.string() + " (found " + std::to_string(urdfs.size()) + " and " +
+               std::to_string(hands.size()) + ")");
+  options.robot = urdfs.front().string();
+  options.hand = hands.front().string();
 }
 
 Options parse(int argc, char** argv) {
@@ -118,6 +146,8 @@ Options parse(int argc, char** argv) {
       fail_usage("unknown option '" + std::string(arg) + "'");
     }
   }
+  if (!options.scene.empty() && options.robot.empty() && options.hand.empty())
+    find_robot_files(options);
   const bool any_file = !options.robot.empty() || !options.hand.empty() || !options.scene.empty();
   if (any_file && (options.robot.empty() || options.hand.empty() || options.scene.empty()))
     fail_usage("--robot, --hand and --scene go together");
@@ -200,7 +230,25 @@ int plan_for_robot_files(const Options& options) {
   settings.collision.detail = options.geometry;
   settings.planner.seed = options.seed;
   if (!options.quiet) settings.planner.progress = print_planner_progress;
-  igmp::RobotScene scene = igmp::load_scene_file(options.scene);
+#ifdef IGMP_EXAMPLES_WITH_MESH
+  const igmp::SceneMeshLoader mesh_loader = [](const std::filesystem::path& path, double scale) {
+    return igmp::load_mesh_file(path, {.scale = scale});
+  };
+#else
+  const igmp::SceneMeshLoader mesh_loader;  // STL only
+#endif
+  igmp::RobotScene scene = igmp::load_scene_file(options.scene, mesh_loader);
+  if (const auto* mesh = std::get_if<igmp::MeshObject>(&scene.object.surface)) {
+    const igmp::MeshReport& r = mesh->report;
+    std::printf(
+        "object mesh %s: %zu vertices, %zu triangles, %s%s\n", mesh->file.c_str(), r.vertices,
+        r.triangles,
+        r.watertight() ? "closed"
+                       : ("open (" + std::to_string(r.boundary_edges) + " boundary and " +
+                          std::to_string(r.non_manifold_edges) + " non-manifold edges)")
+                             .c_str(),
+        r.flipped > 0 ? (", " + std::to_string(r.flipped) + " windings reversed").c_str() : "");
+  }
   const std::string scene_name = scene.name;
   igmp::RobotPlanningProblem problem(context, std::move(scene), settings);
   std::printf("igmp: %s, scene %s, %s, seed %llu, time limit %.1f s\n",

@@ -47,6 +47,10 @@ foreach(layer ${igmp_test_layers})
   endif()
   if(layer STREQUAL "robot")
     target_link_libraries(${target} PRIVATE igmp::urdf igmp::yaml)
+    if(IGMP_WITH_MESH)  # the example scenes with OBJ objects
+      target_link_libraries(${target} PRIVATE igmp::mesh)
+      target_compile_definitions(${target} PRIVATE IGMP_TESTS_WITH_MESH)
+    endif()
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE IGMP_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"

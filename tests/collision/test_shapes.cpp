@@ -167,12 +167,62 @@ TEST(Shapes, PaddedContainsTheOffsetBody) {
     EXPECT_LE(std::hypot(p.x(), p.y()), 0.043);
     EXPECT_LE(std::abs(p.z()), 0.071);
   }
-  // Meshes and bad paddings are refused with the argument named.
-  const Shape mesh = igmp::tessellated(Shape::box({0.1, 0.1, 0.1}));
-  EXPECT_THROW((void)igmp::padded(mesh, pad), igmp::InvalidArgumentError);
+  // Bad paddings are refused with the argument named.
   EXPECT_THROW((void)igmp::padded(Shape::box({0.1, 0.1, 0.1}), -0.01), igmp::InvalidArgumentError);
   EXPECT_THROW((void)igmp::padded(Shape::box({0.1, 0.1, 0.1}), std::nan("")),
                igmp::InvalidArgumentError);
+}
+
+// A padded mesh moves every triangle out by the padding: the three corners of each new
+// triangle lie at least `pad` outside the plane of the old one, and by about `pad` only (the
+// corners of a flat face move straight out); a box tessellation's vertices move out along the
+// axes of the faces they lie on. Triangles are kept; a mesh whose vertex normals cancel is
+// refused.
+TEST(Shapes, PaddedMeshMovesEveryTriangleOutByThePadding) {
+  const double pad = 0.005;
+  for (const Shape& primitive : {Shape::box({0.03, 0.05, 0.08}), Shape::cylinder(0.033, 0.061),
+                                 Shape::sphere(0.04), Shape::capsule(0.02, 0.05)}) {
+    const Shape mesh = igmp::tessellated(primitive);
+    const Shape grown = igmp::padded(mesh, pad);
+    const auto& in = std::get<igmp::TriangleMesh>(mesh.geometry);
+    const auto& out = std::get<igmp::TriangleMesh>(grown.geometry);
+    ASSERT_EQ(out.triangles, in.triangles);
+    double least = 1.0, most = 0.0;
+    for (const auto& t : in.triangles) {
+      const Eigen::Vector3d n = (in.vertices[t[1]] - in.vertices[t[0]])
+                                    .cross(in.vertices[t[2]] - in.vertices[t[0]])
+                                    .normalized();
+      for (const std::uint32_t v : t) {
+        const double moved = n.dot(out.vertices[v] - in.vertices[t[0]]);
+        least = std::min(least, moved);
+        most = std::max(most, moved);
+      }
+    }
+    EXPECT_GE(least, pad - 1e-12) << primitive.name;
+    EXPECT_LT(most, 1.5 * pad) << primitive.name;
+  }
+  // A box: every vertex on a face moves out by pad along that face's axis (corners along all
+  // three, edges along two), face-interior lattice coordinates stay.
+  const Eigen::Vector3d half(0.03, 0.05, 0.08);
+  const igmp::TriangleMesh box_mesh = igmp::tessellate(igmp::Box{half});
+  const Shape box_grown = igmp::padded(Shape{box_mesh, Eigen::Isometry3d::Identity(), "box"}, pad);
+  const auto& box = std::get<igmp::TriangleMesh>(box_grown.geometry);
+  for (std::size_t v = 0; v < box.vertices.size(); ++v) {
+    Eigen::Vector3d expected = box_mesh.vertices[v];
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(std::abs(expected(c)) - half(c)) < 1e-15)
+        expected(c) += expected(c) > 0.0 ? pad : -pad;
+    EXPECT_LT((box.vertices[v] - expected).norm(), 1e-12) << v;
+  }
+  igmp::TriangleMesh fold;  // two copies of a triangle with opposite windings
+  fold.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  fold.triangles = {{0, 1, 2}, {0, 2, 1}};
+  EXPECT_THROW((void)igmp::padded(Shape{fold, Eigen::Isometry3d::Identity(), "fold"}, pad),
+               igmp::InvalidArgumentError);
+  EXPECT_EQ(std::get<igmp::TriangleMesh>(
+                igmp::padded(Shape{fold, Eigen::Isometry3d::Identity(), "fold"}, 0.0).geometry)
+                .vertices,
+            fold.vertices);  // zero padding leaves a mesh as it is
 }
 
 TEST(Shapes, ValidationNamesTheArgument) {

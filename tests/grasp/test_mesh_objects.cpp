@@ -226,3 +226,81 @@ TEST(MeshVertexPointshell, BadInputIsANamedError) {
 }
 
 }  // namespace
+
+namespace {
+
+double surface_area(const TriangleMesh& mesh) {
+  double area = 0.0;
+  for (const auto& t : mesh.triangles)
+    area += 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                      .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]])
+                      .norm();
+  return area;
+}
+
+}  // namespace
+
+// The mesh object's shell: a mesh whose edges are all within 2 x spacing keeps its own vertices
+// (kAuto and kVertices give the vertex shell, point for point); a coarse one is resampled to
+// about area / spacing^2 points, or refused under kVertices; kResampled resamples a fine one.
+TEST(MeshObjectPointshell, VerticesWhenFineEnoughResampledOtherwise) {
+  TriangleMesh triangle;  // legs 3 and 4; a zero-area sliver with a longer edge does not count
+  triangle.vertices = {{0, 0, 0}, {3, 0, 0}, {0, 4, 0}, {9, 0, 0}};
+  triangle.triangles = {{0, 1, 2}, {0, 1, 3}};
+  EXPECT_DOUBLE_EQ(igmp::longest_mesh_edge(triangle), 5.0);
+  igmp::TessellationSettings fine;
+  fine.segments = 48;
+  fine.rings = 12;
+  const TriangleMesh can = igmp::tessellate(igmp::Sphere{0.04}, fine);
+  const double longest = igmp::longest_mesh_edge(can);
+  EXPECT_GT(longest, 0.004);
+  EXPECT_LT(longest, 0.008);
+  igmp::PointshellSettings settings;
+  settings.spacing = 0.6 * longest;  // fine enough: longest <= 2 spacing
+  const igmp::Pointshell own = igmp::make_mesh_vertex_pointshell(can);
+  for (const igmp::MeshShell mode : {igmp::MeshShell::kAuto, igmp::MeshShell::kVertices}) {
+    settings.mesh_shell = mode;
+    const igmp::Pointshell shell = igmp::make_mesh_object_pointshell(can, settings);
+    ASSERT_EQ(shell.size(), own.size());
+    EXPECT_EQ(shell.points(), own.points());
+    EXPECT_EQ(shell.neighbor_indices(), own.neighbor_indices());
+  }
+  const double area = surface_area(can);
+  settings.mesh_shell = igmp::MeshShell::kResampled;
+  const double expected = area / (settings.spacing * settings.spacing);
+  EXPECT_NEAR(static_cast<double>(igmp::make_mesh_object_pointshell(can, settings).size()),
+              expected, 1.0);
+  settings.spacing = 0.4 * longest;  // too coarse for the vertices
+  settings.mesh_shell = igmp::MeshShell::kAuto;
+  const igmp::Pointshell resampled = igmp::make_mesh_object_pointshell(can, settings);
+  EXPECT_NEAR(static_cast<double>(resampled.size()), area / (settings.spacing * settings.spacing),
+              1.0);
+  settings.mesh_shell = igmp::MeshShell::kVertices;
+  EXPECT_EQ(
+      igmp::test::thrown_argument([&] { (void)igmp::make_mesh_object_pointshell(can, settings); }),
+      "settings.mesh_shell");
+  // Far more vertices than the spacing asks for: resampled under kAuto.
+  settings.spacing = 4.0 * longest;
+  settings.mesh_shell = igmp::MeshShell::kAuto;
+  EXPECT_LT(igmp::make_mesh_object_pointshell(can, settings).size(), own.size() / 4);
+}
+
+// with_reference moves the point torques are taken about and sets lambda: by default the largest
+// distance to a shell point from the new reference, recomputed by brute force here.
+TEST(MeshObjectPointshell, ReferencePointAndTorqueLength) {
+  const igmp::Pointshell shell =
+      igmp::make_mesh_vertex_pointshell(igmp::tessellate(igmp::Box{Vector3(0.03, 0.05, 0.08)}));
+  EXPECT_LT(shell.reference_point().norm(), 1e-12);  // the box's surface centroid
+  const Vector3 base(0.0, 0.0, -0.08);
+  const igmp::Pointshell moved = shell.with_reference(base);
+  double farthest = 0.0;
+  for (const Vector3& p : shell.points()) farthest = std::max(farthest, (p - base).norm());
+  EXPECT_EQ(moved.reference_point(), base);
+  EXPECT_DOUBLE_EQ(moved.torque_length(), farthest);
+  EXPECT_DOUBLE_EQ(shell.with_reference(base, 0.25).torque_length(), 0.25);
+  EXPECT_EQ(igmp::test::thrown_argument([&] { (void)shell.with_reference(base, 0.0); }),
+            "torque_length");
+  EXPECT_EQ(igmp::test::thrown_argument(
+                [&] { (void)shell.with_reference(Vector3(0.0, std::nan(""), 0.0)); }),
+            "reference_point");
+}

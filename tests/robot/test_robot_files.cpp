@@ -3,14 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "igmp/core/random.hpp"
+#include "igmp/io/robot_file_writer.hpp"
 #include "igmp/io/robot_files.hpp"
+#include "igmp/io/stl.hpp"
 #include "igmp/io/yaml/hand_yaml.hpp"
 #include "igmp/io/yaml/scene_yaml.hpp"
 #include "igmp/kinematics/chain_kinematics.hpp"
+#include "igmp/planning/robot_planning.hpp"
 #include "igmp/robot/tree_hand.hpp"
 #include "robot/robot_test_support.hpp"
 
@@ -231,11 +236,65 @@ TEST(RobotFiles, BadSceneFilesNameTheKey) {
             std::string::npos);
   EXPECT_NE(message("start: {j1: 1e300}\n" + object).find("not a finite number"),
             std::string::npos);
+  const std::string objects = std::string(IGMP_EXAMPLES_DIR) + "/objects";
+  EXPECT_NE(message(start + "object: {mesh: {file: " + objects + "/mug.obj}}\n")
+                .find("object.mesh.file: cannot be loaded"),
+            std::string::npos);  // OBJ needs a loader (igmp::mesh); the default reads STL
+  EXPECT_NE(message(start + "object: {mesh: {file: " + objects + "/bottle.stl, scale: -1}}\n")
+                .find("must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message(start + object.substr(0, object.size() - 2) + ", torque_length: 0}\n")
+                .find("torque_length: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message(start + object.substr(0, object.size() - 2) + ", reference_point: [0, 0]}\n")
+                .find("list of 3 numbers"),
+            std::string::npos);
   // A start that names a joint the arm lacks, or leaves one out.
   const igmp::RobotScene scene = igmp::parse_scene_file(start + object);
   EXPECT_THROW((void)igmp::start_configuration(scene, {"j1", "j2"}), igmp::InvalidArgumentError);
   EXPECT_THROW((void)igmp::start_configuration(scene, {"j2"}), igmp::InvalidArgumentError);
   EXPECT_EQ(igmp::start_configuration(scene, {"j1"}).size(), 1);
+}
+
+// A mesh object from a scene file (the default STL loader): the mesh as the file holds it,
+// checked (closed, nothing reversed), with its reference point and torque length; the scene
+// writer names the file again, and the written scene reads back to the same object.
+TEST(RobotFiles, SceneFilesTakeMeshObjects) {
+  const std::string text =
+      "start: {j1: 0.0}\n"
+      "object:\n"
+      "  name: bottle\n"
+      "  mesh: {file: bottle.stl, scale: 0.5}\n"
+      "  pose: {xyz: [0.6, 0, 0.05]}\n"
+      "  reference_point: [0, 0, -0.02]\n"
+      "  torque_length: 0.08\n";
+  const std::filesystem::path objects = std::filesystem::path(IGMP_EXAMPLES_DIR) / "objects";
+  const igmp::RobotScene scene = igmp::parse_scene_file(text, "s.yaml", objects);
+  const auto* mesh = std::get_if<igmp::MeshObject>(&scene.object.surface);
+  ASSERT_NE(mesh, nullptr);
+  const igmp::TriangleMesh stl = igmp::load_stl(objects / "bottle.stl", 0.5);
+  EXPECT_EQ(mesh->mesh.vertices, stl.vertices);
+  EXPECT_EQ(mesh->mesh.triangles, stl.triangles);
+  EXPECT_TRUE(mesh->report.watertight());
+  EXPECT_EQ(mesh->report.flipped, 0u);
+  EXPECT_EQ(mesh->file, "bottle.stl");
+  EXPECT_EQ(mesh->scale, 0.5);
+  EXPECT_EQ(*scene.object.reference_point, Eigen::Vector3d(0, 0, -0.02));
+  EXPECT_EQ(*scene.object.torque_length, 0.08);
+  // Half the size of the 0.064 x 0.064 x 0.2 m bottle.
+  EXPECT_LT((scene.object.bounding_box().sizes() - Eigen::Vector3d(0.032, 0.032, 0.1)).norm(),
+            1e-6);
+  const igmp::RobotScene again =
+      igmp::parse_scene_file(igmp::write_scene_file(scene), "again.yaml", objects);
+  const auto* read_back = std::get_if<igmp::MeshObject>(&again.object.surface);
+  ASSERT_NE(read_back, nullptr);
+  EXPECT_EQ(read_back->mesh.vertices, mesh->mesh.vertices);
+  EXPECT_EQ(*again.object.reference_point, *scene.object.reference_point);
+  EXPECT_EQ(*again.object.torque_length, *scene.object.torque_length);
+  // The problem's pointshell takes its torques about the reference point, scaled by the length.
+  const igmp::Pointshell shell = igmp::make_scene_object_pointshell(scene.object, {});
+  EXPECT_EQ(shell.reference_point(), *scene.object.reference_point);
+  EXPECT_EQ(shell.torque_length(), 0.08);
 }
 
 }  // namespace

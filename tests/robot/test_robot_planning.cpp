@@ -7,10 +7,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "igmp/grasp/quality.hpp"
+#ifdef IGMP_TESTS_WITH_MESH
+#include "igmp/io/mesh/mesh_file.hpp"
+#include "igmp/io/yaml/scene_yaml.hpp"
+#endif
 #include "igmp/planning/robot_planning.hpp"
 #include "robot/robot_test_support.hpp"
 
@@ -79,6 +85,49 @@ std::string verify(igmp::RobotPlanningProblem& problem,
   return "";
 #undef IGMP_CHECK
 }
+
+#ifdef IGMP_TESTS_WITH_MESH
+// A mesh object (the mug of examples/objects, OBJ through igmp::mesh): both planners solve three
+// seeds each and every plan holds (verify), the pointshell is the mug's own vertices, and the
+// contacts lie on the mesh's vertices.
+TEST(RobotPlanning, TheMugFromItsMeshFile) {
+  const igmp::SceneMeshLoader loader = [](const std::filesystem::path& path, double scale) {
+    return igmp::load_mesh_file(path, {.scale = scale});
+  };
+  const igmp::RobotScene scene =
+      igmp::load_scene_file(igmp::test::iiwa_dir() / "scenes" / "tabletop-mug.yaml", loader);
+  const auto& mug = std::get<igmp::MeshObject>(scene.object.surface);
+  EXPECT_TRUE(mug.report.watertight());
+  for (const igmp::PlannerKind kind : {igmp::PlannerKind::kCapRrt, igmp::PlannerKind::kPcaRrt}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      igmp::RobotProblemSettings settings;
+      settings.planner_kind = kind;
+      settings.planner.seed = seed;
+      igmp::RobotPlanningProblem problem(context(), scene, settings);
+      ASSERT_EQ(problem.pointshell().size(), mug.mesh.vertices.size());
+      const auto result = problem.solve(igmp::StopCondition::iteration_limit(200'000));
+      const std::string where = std::string(kind == igmp::PlannerKind::kCapRrt ? "cap" : "pca") +
+                                " seed " + std::to_string(seed);
+      ASSERT_TRUE(result.solved()) << where << ": " << igmp::to_string(result.status);
+      EXPECT_EQ(verify(problem, result), "") << where;
+      // The problem re-centres the mug on its bounding box: its points are the file's vertices
+      // shifted by one offset, and the object pose moves by it.
+      const Eigen::Vector3d shift = problem.pointshell().point(0) - mug.mesh.vertices[0];
+      for (const auto& finger : result.grasp.fingers) {
+        if (!finger.in_contact) continue;
+        EXPECT_LT((finger.contact_point - (mug.mesh.vertices[finger.point] + shift)).norm(), 1e-12)
+            << where;
+      }
+      EXPECT_LT((problem.world_T_arm() * problem.scene().object.world_T_object *
+                     (mug.mesh.vertices[0] + shift) -
+                 scene.object.world_T_object * mug.mesh.vertices[0])
+                    .norm(),
+                1e-12)
+          << where;
+    }
+  }
+}
+#endif
 
 class IiwaPlanning : public ::testing::TestWithParam<std::string> {};
 

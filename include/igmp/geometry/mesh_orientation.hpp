@@ -41,6 +41,12 @@ struct MeshReport {
   }
 };
 
+/// A mesh that passed orient_mesh, and what the check found.
+struct MeshFile {
+  TriangleMesh mesh;
+  MeshReport report;
+};
+
 /// What orient_mesh may do.
 struct MeshSettings {
   /// Reverse the winding of triangles that disagree with their neighbours or of components that

@@ -103,8 +103,20 @@ class Pointshell {
   }
   /// The point torques are taken about (centre of mass / centroid), object frame.
   [[nodiscard]] const Vector3& reference_point() const noexcept { return reference_; }
-  /// Torque length lambda: max distance from the reference point to a shell point (> 0).
+  /// Torque length lambda (> 0): by default the largest distance from the reference point to a
+  /// shell point; see with_reference().
   [[nodiscard]] double torque_length() const noexcept { return lambda_; }
+
+  /// The same shell with torques about `reference_point` (object frame, e.g. a measured centre
+  /// of mass or the frame origin) and torque length `torque_length` (unset: the largest distance
+  /// from the new reference point to a shell point). Throws InvalidArgumentError for a
+  /// non-finite point or a torque length that is not finite and > 0.
+  [[nodiscard]] Pointshell with_reference(const Vector3& reference_point,
+                                          std::optional<double> torque_length = {}) const {
+    Pointshell out = *this;
+    out.finish(reference_point, torque_length);
+    return out;
+  }
 
  private:
   static double typical_spacing(const std::vector<Vector3>& points) {
@@ -173,7 +185,8 @@ class Pointshell {
       }
   }
 
-  void finish(const std::optional<Vector3>& reference_point) {
+  void finish(const std::optional<Vector3>& reference_point,
+              std::optional<double> torque_length = {}) {
     if (reference_point) {
       require_finite(*reference_point, "reference_point");
       reference_ = *reference_point;
@@ -190,6 +203,10 @@ class Pointshell {
     // every torque to 0 (a case fuzz/fuzz_mesh_pointshell covers).
     if (!std::isfinite(lambda_))
       throw InvalidArgumentError("points", "too far from the reference point (lambda overflows)");
+    if (torque_length) {
+      require_positive(*torque_length, "torque_length");
+      lambda_ = *torque_length;
+    }
   }
 
   std::vector<Vector3> points_;

@@ -26,6 +26,18 @@
 
 namespace igmp {
 
+/// Which points a triangle-mesh object gets (make_mesh_object_pointshell).
+enum class MeshShell {
+  /// The mesh's own vertices when the mesh is fine enough for `spacing` (no edge longer than
+  /// 2 spacing, at most 4 times as many vertices as area / spacing^2), resampled otherwise.
+  kAuto,
+  /// The mesh's own vertices, normals and edges (make_mesh_vertex_pointshell); a mesh with an
+  /// edge longer than 2 spacing is an error.
+  kVertices,
+  /// Area-uniform samples at `spacing` (make_mesh_pointshell with a fixed seed).
+  kResampled,
+};
+
 /// Sampling density and neighbor graph of the generated pointshells.
 struct PointshellSettings {
   /// Target distance between neighboring surface points (m). > 0; default 0.004, the library's
@@ -39,6 +51,8 @@ struct PointshellSettings {
   /// If > 0, link k nearest neighbors instead of a radius (symmetrised; see NeighborSettings).
   /// Default 0, the radius graph, which suits the regular shells generated here.
   std::size_t k_nearest = 0;
+  /// The points of a mesh object (make_mesh_object_pointshell). Default kAuto.
+  MeshShell mesh_shell = MeshShell::kAuto;
 };
 
 // TriangleMesh (vertices + outward-wound triangles) is defined in geometry/shapes.hpp.
@@ -281,32 +295,28 @@ inline void thin_points(std::vector<Vector3>& points, std::vector<Vector3>& norm
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
     require_finite(mesh.vertices[i], "mesh.vertices[" + std::to_string(i) + "]");
   const std::size_t n = mesh.vertices.size();
-  std::vector<Vector3> normal_sum(n, Vector3::Zero());
-  std::vector<std::vector<std::uint32_t>> links(n);
-  double area = 0.0;
-  Vector3 centroid = Vector3::Zero();
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    for (const std::uint32_t v : tri)
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (const std::uint32_t v : mesh.triangles[t])
       if (v >= n)
         throw InvalidArgumentError(
             "mesh.triangles[" + std::to_string(t) + "]",
             "vertex index " + std::to_string(v) + " >= " + std::to_string(n));
-    const Vector3 face = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
-                             .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
-    const double a = 0.5 * face.norm();
+  std::vector<Vector3> normal_sum;
+  std::vector<bool> incident;
+  detail::angle_weighted_normal_sums(mesh, normal_sum, incident);
+  std::vector<std::vector<std::uint32_t>> links(n);
+  double area = 0.0;
+  Vector3 centroid = Vector3::Zero();
+  for (const auto& tri : mesh.triangles) {
+    const double a = 0.5 * (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
+                               .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]])
+                               .norm();
     if (!(a > 0.0)) continue;
     area += a;
     centroid += a * (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
-    const Vector3 unit = face / (2.0 * a);
     for (int c = 0; c < 3; ++c) {
-      const std::uint32_t v = tri[c], next = tri[(c + 1) % 3], prev = tri[(c + 2) % 3];
-      const Vector3 e1 = mesh.vertices[next] - mesh.vertices[v];
-      const Vector3 e2 = mesh.vertices[prev] - mesh.vertices[v];
-      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
-      normal_sum[v] += angle * unit;
-      links[v].push_back(next);
-      links[v].push_back(prev);
+      links[tri[c]].push_back(tri[(c + 1) % 3]);
+      links[tri[c]].push_back(tri[(c + 2) % 3]);
     }
   }
   if (!(area > 0.0)) throw InvalidArgumentError("mesh", "has zero surface area");
@@ -335,6 +345,50 @@ inline void thin_points(std::vector<Vector3>& points, std::vector<Vector3>& norm
   }
   return Pointshell(std::move(points), std::move(normals), std::move(offsets), std::move(indices),
                     reference_point ? *reference_point : centroid);
+}
+
+/// Length of the longest edge of the mesh's triangles of positive area (0 for none). Indices
+/// must be valid.
+[[nodiscard]] inline double longest_mesh_edge(const TriangleMesh& mesh) {
+  double longest = 0.0;
+  for (const auto& tri : mesh.triangles) {
+    const Vector3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]],
+                  &c = mesh.vertices[tri[2]];
+    if (!((b - a).cross(c - a).norm() > 0.0)) continue;
+    longest = std::max({longest, (b - a).norm(), (c - b).norm(), (a - c).norm()});
+  }
+  return longest;
+}
+
+/// The pointshell of a mesh object, outward-oriented (orient_mesh): its own vertices or samples
+/// at settings.spacing, as settings.mesh_shell chooses. Reference point: the area-weighted centroid
+/// of the surface (Pointshell::with_reference sets another). Throws InvalidArgumentError for what
+/// make_mesh_vertex_pointshell and make_mesh_pointshell reject, and (settings.mesh_shell) for
+/// kVertices on a mesh too coarse for the spacing.
+[[nodiscard]] inline Pointshell make_mesh_object_pointshell(const TriangleMesh& mesh,
+                                                            const PointshellSettings& settings) {
+  detail::validate_pointshell_settings(settings);
+  const Pointshell vertices = make_mesh_vertex_pointshell(mesh);  // checks the mesh
+  const double longest = longest_mesh_edge(mesh);
+  const bool fine_enough = longest <= 2.0 * settings.spacing;
+  if (settings.mesh_shell == MeshShell::kVertices && !fine_enough)
+    throw InvalidArgumentError("settings.mesh_shell",
+                               "is kVertices, but the mesh's longest edge (" +
+                                   std::to_string(longest) + " m) is longer than 2 x spacing (" +
+                                   std::to_string(2.0 * settings.spacing) +
+                                   " m); use kResampled or a finer mesh");
+  if (settings.mesh_shell == MeshShell::kVertices) return vertices;
+  if (settings.mesh_shell == MeshShell::kAuto && fine_enough) {
+    double area = 0.0;
+    for (const auto& tri : mesh.triangles)
+      area += 0.5 * (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
+                        .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]])
+                        .norm();
+    if (static_cast<double>(vertices.size()) <= 4.0 * area / (settings.spacing * settings.spacing))
+      return vertices;
+  }
+  Rng rng(1);
+  return make_mesh_pointshell(mesh, rng, settings);
 }
 
 }  // namespace igmp

@@ -153,6 +153,7 @@ enum class GeometryDetail { kSimple, kDetailed };
 
 }  // namespace igmp
 
+#include "igmp/geometry/detail/mesh_normals.hpp"
 #include "igmp/geometry/detail/tessellation.hpp"
 
 namespace igmp {
@@ -207,8 +208,11 @@ inline Shape tessellated(const Shape& shape, const TessellationSettings& setting
 /// The shape grown by `padding` (m, >= 0) so that it contains every point within `padding` of
 /// the original (a safety margin for planning): box half extents, cylinder radius and half length
 /// grow by `padding` (a superset of the exact offset body at edges and corners); capsule and
-/// sphere radii grow by it (exact). Pose and name are kept. Throws InvalidArgumentError for a
-/// negative or non-finite padding, and for a triangle mesh (pad the primitive, then tessellate).
+/// sphere radii grow by it (exact); a triangle mesh has its vertices moved out along their
+/// normals so that every triangle lies at least `padding` outside the plane of the original
+/// one (detail::offset_mesh; windings must be outward, as orient_mesh makes them). Pose and name
+/// are kept. Throws InvalidArgumentError for a negative or non-finite padding and for a mesh vertex
+/// whose triangles' normals cancel.
 inline Shape padded(const Shape& shape, double padding) {
   require_non_negative(padding, "padding");
   Shape out = shape;
@@ -222,10 +226,9 @@ inline Shape padded(const Shape& shape, double padding) {
           g.half_length += padding;
         } else if constexpr (std::is_same_v<G, Capsule> || std::is_same_v<G, Sphere>) {
           g.radius += padding;
-        } else {
-          throw InvalidArgumentError("shape", "'" + shape.name +
-                                                  "' is a triangle mesh, which cannot be padded; "
-                                                  "pad the primitive before tessellating it");
+        } else if (padding > 0.0) {
+          validate_shape(shape, "shape '" + shape.name + "'");
+          g = detail::offset_mesh(g, padding, "shape '" + shape.name + "'");
         }
       },
       out.geometry);

@@ -65,8 +65,9 @@ inline std::string yaml_texts(const std::vector<std::string>& texts) {
 }  // namespace detail
 
 /// The text of a scene file for `scene`; `comment` (one line, may be empty) heads it. Throws
-/// InvalidArgumentError for a capsule obstacle (scene files have box, cylinder, sphere and mesh;
-/// meshes are written by the caller as STL files and cannot be inlined) or a non-finite number.
+/// InvalidArgumentError for a capsule or mesh obstacle (scene files have box, cylinder, sphere and
+/// mesh files; obstacle meshes are written by the caller and cannot be inlined), a mesh object
+/// without its file name (its file is named, not written) or a non-finite number.
 [[nodiscard]] inline std::string write_scene_file(const RobotScene& scene,
                                                   const std::string& comment = "") {
   using detail::yaml_number;
@@ -109,12 +110,20 @@ inline std::string yaml_texts(const std::vector<std::string>& texts) {
                  ", length: " + yaml_number(2.0 * g.half_length) + "}";
         else if constexpr (std::is_same_v<G, Sphere>)
           out += "sphere: {radius: " + yaml_number(g.radius) + "}";
-        else
+        else if constexpr (std::is_same_v<G, SuperellipsoidObject>)
           out += "superellipsoid: {size: " + detail::yaml_numbers(2.0 * g.half_extents) +
                  ", exponents: [" + yaml_number(g.e1) + ", " + yaml_number(g.e2) + "]}";
+        else if (g.file.empty())
+          throw InvalidArgumentError("scene.object", "is a mesh without a file name");
+        else
+          out += "mesh: {file: " + g.file + ", scale: " + yaml_number(g.scale) + "}";
       },
       scene.object.surface);
   out += "\n  pose: " + detail::yaml_pose(scene.object.world_T_object) + "\n";
+  if (scene.object.reference_point)
+    out += "  reference_point: " + detail::yaml_numbers(*scene.object.reference_point) + "\n";
+  if (scene.object.torque_length)
+    out += "  torque_length: " + yaml_number(*scene.object.torque_length) + "\n";
   return out;
 }
 

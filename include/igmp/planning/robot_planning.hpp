@@ -176,10 +176,12 @@ class RobotPlanningContext {
 
 /// The object's pointshell in the object frame: cylinder, sphere and superellipsoid surfaces
 /// directly; a box from its tessellation (a fixed sampling seed, so the same box gives the same
-/// points).
+/// points); a mesh on its own vertices or resampled (make_mesh_object_pointshell,
+/// settings.mesh_shell). Torques are about object.reference_point and scaled by
+/// object.torque_length where they are set.
 [[nodiscard]] inline Pointshell make_scene_object_pointshell(const SceneObject& object,
                                                              const PointshellSettings& settings) {
-  return std::visit(
+  Pointshell shell = std::visit(
       [&](const auto& s) -> Pointshell {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Cylinder>) {
@@ -189,12 +191,18 @@ class RobotPlanningContext {
         } else if constexpr (std::is_same_v<S, SuperellipsoidObject>) {
           return make_superellipsoid_pointshell(Superellipsoid(s.half_extents, s.e1, s.e2),
                                                 settings);
+        } else if constexpr (std::is_same_v<S, MeshObject>) {
+          return make_mesh_object_pointshell(s.mesh, settings);
         } else {
           Rng rng(1);
           return make_mesh_pointshell(tessellate(ShapeGeometry(s)), rng, settings);
         }
       },
       object.surface);
+  if (!object.reference_point && !object.torque_length) return shell;
+  return shell.with_reference(
+      object.reference_point ? *object.reference_point : shell.reference_point(),
+      object.torque_length);
 }
 
 /// Settings of one planning problem; every default is the thesis' value or the library default
@@ -207,6 +215,9 @@ struct RobotProblemSettings {
   PointshellSettings pointshell{};
   GraspEvaluatorSettings grasp{};
   PcaSamplerSettings pca{};
+  /// Shape exponents of PCA-RRT's superellipsoid region (section 4.1.1). Unset (the default):
+  /// kSodaCanShape for a cylinder or sphere, kShampooBottleShape (a rounded box) otherwise.
+  std::optional<SuperellipsoidShape> pca_region_shape;
   /// Grid spacing of CAP-RRT's hollow box [m]. > 0; default 0.01.
   double capability_filter_resolution = 0.01;
   CapabilitySamplerSettings capability_sampler{};
@@ -250,9 +261,14 @@ class RobotPlanningProblem {
       cap_sampler_.emplace(*context.capability_map(), Eigen::Isometry3d::Identity(), world_T_object,
                            region, settings_.capability_sampler);
     } else {
-      const bool round = std::holds_alternative<Cylinder>(scene_.object.surface);
-      auto region = SuperellipsoidRegion::around_object(
-          half, round ? kSodaCanShape : kShampooBottleShape, hand_standoff(context.hand()));
+      const bool round = std::holds_alternative<Cylinder>(scene_.object.surface) ||
+                         std::holds_alternative<Sphere>(scene_.object.surface);
+      auto region = SuperellipsoidRegion::around_object(half,
+                                                        settings_.pca_region_shape
+                                                            ? *settings_.pca_region_shape
+                                                        : round ? kSodaCanShape
+                                                                : kShampooBottleShape,
+                                                        hand_standoff(context.hand()));
       std::vector<Eigen::Isometry3d> links;
       context.arm().link_poses(start_, links);
       const Eigen::Vector3d p_shoulder =
@@ -262,6 +278,8 @@ class RobotPlanningProblem {
     }
   }
 
+  /// The scene in the arm's base frame (see world_T_arm()); a mesh object re-centred on its
+  /// bounding box.
   [[nodiscard]] const RobotScene& scene() const noexcept { return scene_; }
   [[nodiscard]] const Pointshell& pointshell() const noexcept { return pointshell_; }
   [[nodiscard]] const RobotProblemSettings& settings() const noexcept { return settings_; }
@@ -307,8 +325,16 @@ class RobotPlanningProblem {
     return scene.world_T_base * arm.tree().link_pose(rest, arm.tree_link(0));
   }
 
-  /// The scene in the arm's base frame: obstacles, object and the robot's root re-expressed.
+  /// The scene in the arm's base frame: obstacles, object and the robot's root re-expressed. A
+  /// mesh object's frame moves to the centre of its bounding box (axes kept; mesh and reference
+  /// point follow), since the samplers and the hand-pose rule work about the object's centre.
   static RobotScene in_arm_frame(RobotScene scene, const Eigen::Isometry3d& world_T_arm) {
+    if (auto* mesh = std::get_if<MeshObject>(&scene.object.surface)) {
+      const Eigen::Vector3d centre = scene.object.bounding_box().center();
+      for (Eigen::Vector3d& v : mesh->mesh.vertices) v -= centre;
+      if (scene.object.reference_point) *scene.object.reference_point -= centre;
+      scene.object.world_T_object = scene.object.world_T_object * Eigen::Translation3d(centre);
+    }
     const Eigen::Isometry3d arm_T_world = world_T_arm.inverse(Eigen::Isometry);
     for (Shape& obstacle : scene.obstacles)
       obstacle.frame_T_shape = arm_T_world * obstacle.frame_T_shape;

@@ -39,12 +39,6 @@ struct MeshFileSettings {
   MeshSettings orientation{};
 };
 
-/// A loaded mesh and what its check found.
-struct MeshFile {
-  TriangleMesh mesh;
-  MeshReport report;
-};
-
 /// Reads the mesh at `path` (see the file comment). Throws InvalidArgumentError naming the path
 /// for a missing file, a file assimp cannot read (with assimp's message), a file without
 /// triangles or with more than kMaxMeshFileTriangles, a bad scale, and for everything orient_mesh

@@ -12,25 +12,32 @@
 ///         pose: {xyz: [0.35, 0, -0.025]}
 ///       - {name: post, cylinder: {radius: 0.03, length: 0.3}, pose: {xyz: [0.6, 0.2, 0.15]}}
 ///       - {name: ball, sphere: {radius: 0.05}, pose: {xyz: [0.5, -0.2, 0.05]}}
-///       - {name: rock, mesh: {file: rock.stl, scale: 0.001}, pose: {}}  # STL, relative to the
-///       file
+///       - {name: rock, mesh: {file: rock.stl, scale: 0.001}, pose: {}}  # relative to the file
 ///     object:
 ///       name: soda_can
 ///       cylinder: {radius: 0.033, length: 0.122}     # or box {size}, sphere {radius},
-///       pose: {xyz: [0.6, 0, 0.061]}                 # superellipsoid {size, exponents: [e1, e2]}
+///       pose: {xyz: [0.6, 0, 0.061]}                 # superellipsoid {size, exponents: [e1, e2]},
+///                                                    # mesh {file, scale}
+///       reference_point: [0, 0, 0]                   # optional: torques about it (object frame)
+///       torque_length: 0.08                          # optional: lambda [m]
 ///
-/// Object frame: centred, z the main axis. Unknown keys, missing keys, a shape with no or two
-/// geometries, non-positive sizes, a scene without an object and an unreadable mesh are
+/// Object frame: primitives centred, z the main axis; a mesh in its file's frame. Meshes are read
+/// by the scene's mesh loader (SceneMeshLoader; by default STL only, through io/stl.hpp; pass
+/// load_mesh_file of igmp::mesh for OBJ, PLY and more) and checked by orient_mesh, which makes
+/// their windings outward. Unknown keys, missing keys, a shape with no or two geometries,
+/// non-positive sizes, a scene without an object and an unreadable or broken mesh are
 /// DescriptionErrors naming the file and the key. The start posture is checked against the robot
 /// when planning (limits, collision).
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "igmp/core/error.hpp"
+#include "igmp/geometry/mesh_orientation.hpp"
 #include "igmp/geometry/shapes.hpp"
 #include "igmp/io/stl.hpp"
 #include "igmp/io/yaml/yaml_reader.hpp"
@@ -38,19 +45,19 @@
 
 namespace igmp {
 
+/// Reads the mesh file at `path` with every coordinate multiplied by `scale` and checks it
+/// (orient_mesh). Throws igmp::Error naming the file when it cannot.
+using SceneMeshLoader = std::function<MeshFile(const std::filesystem::path& path, double scale)>;
+
+/// The loader scene files use by default: STL (binary or ASCII) through io/stl.hpp, then
+/// orient_mesh.
+[[nodiscard]] inline MeshFile load_stl_mesh_file(const std::filesystem::path& path, double scale) {
+  MeshFile out;
+  out.mesh = orient_mesh(load_stl(path, scale), {}, &out.report, path.string());
+  return out;
+}
+
 namespace detail {
-
-inline double positive_number(const YamlNode& node) {
-  const double v = node.number();
-  if (!(v > 0.0)) node.fail("must be > 0");
-  return v;
-}
-
-inline Eigen::Vector3d positive_size(const YamlNode& node) {
-  const Eigen::Vector3d v = node.vector3();
-  if (!(v.array() > 0.0).all()) node.fail("every side must be > 0");
-  return v;
-}
 
 /// The one geometry key of an obstacle or object entry, among `kinds`.
 inline std::string geometry_key(const YamlNode& entry, std::initializer_list<const char*> kinds) {
@@ -69,8 +76,34 @@ inline std::string geometry_key(const YamlNode& entry, std::initializer_list<con
   return found;
 }
 
+inline double positive_number(const YamlNode& node) {
+  const double v = node.number();
+  if (!(v > 0.0)) node.fail("must be > 0");
+  return v;
+}
+
+inline Eigen::Vector3d positive_size(const YamlNode& node) {
+  const Eigen::Vector3d v = node.vector3();
+  if (!(v.array() > 0.0).all()) node.fail("every side must be > 0");
+  return v;
+}
+
+inline MeshFile read_mesh_entry(const YamlNode& g, const std::filesystem::path& base_dir,
+                                const SceneMeshLoader& loader, std::string& file, double& scale) {
+  g.only_keys({"file", "scale"});
+  file = g.at("file").text();
+  std::filesystem::path path = file;
+  if (path.is_relative()) path = base_dir / path;
+  scale = g.has("scale") ? positive_number(g.at("scale")) : 1.0;
+  try {
+    return loader ? loader(path, scale) : load_stl_mesh_file(path, scale);
+  } catch (const Error& e) {
+    g.at("file").fail(std::string("cannot be loaded: ") + e.what());
+  }
+}
+
 inline Shape read_obstacle(const YamlNode& entry, const std::filesystem::path& base_dir,
-                           std::size_t index) {
+                           std::size_t index, const SceneMeshLoader& loader) {
   entry.only_keys({"name", "box", "cylinder", "sphere", "mesh", "pose"});
   Shape shape;
   shape.name = entry.has("name") ? entry.at("name").text() : "obstacle_" + std::to_string(index);
@@ -88,27 +121,24 @@ inline Shape read_obstacle(const YamlNode& entry, const std::filesystem::path& b
     g.only_keys({"radius"});
     shape.geometry = Sphere{positive_number(g.at("radius"))};
   } else {
-    g.only_keys({"file", "scale"});
-    std::filesystem::path file = g.at("file").text();
-    if (file.is_relative()) file = base_dir / file;
-    const double scale = g.has("scale") ? positive_number(g.at("scale")) : 1.0;
-    TriangleMesh mesh;
-    try {
-      mesh = load_stl(file, scale);
-    } catch (const Error& e) {
-      g.at("file").fail(std::string("cannot be loaded: ") + e.what());
-    }
-    shape.geometry = std::move(mesh);
+    std::string file;
+    double scale = 1.0;
+    shape.geometry = read_mesh_entry(g, base_dir, loader, file, scale).mesh;
   }
   return shape;
 }
 
-inline SceneObject read_object(const YamlNode& entry) {
-  entry.only_keys({"name", "box", "cylinder", "sphere", "superellipsoid", "pose"});
+inline SceneObject read_object(const YamlNode& entry, const std::filesystem::path& base_dir,
+                               const SceneMeshLoader& loader) {
+  entry.only_keys({"name", "box", "cylinder", "sphere", "superellipsoid", "mesh", "pose",
+                   "reference_point", "torque_length"});
   SceneObject object;
   if (entry.has("name")) object.name = entry.at("name").text();
   if (entry.has("pose")) object.world_T_object = entry.at("pose").pose();
-  const std::string kind = geometry_key(entry, {"box", "cylinder", "sphere", "superellipsoid"});
+  if (entry.has("reference_point")) object.reference_point = entry.at("reference_point").vector3();
+  if (entry.has("torque_length")) object.torque_length = positive_number(entry.at("torque_length"));
+  const std::string kind =
+      geometry_key(entry, {"box", "cylinder", "sphere", "superellipsoid", "mesh"});
   const YamlNode g = entry.at(kind);
   if (kind == "box") {
     g.only_keys({"size"});
@@ -120,6 +150,12 @@ inline SceneObject read_object(const YamlNode& entry) {
   } else if (kind == "sphere") {
     g.only_keys({"radius"});
     object.surface = Sphere{positive_number(g.at("radius"))};
+  } else if (kind == "mesh") {
+    MeshObject mesh;
+    MeshFile read = read_mesh_entry(g, base_dir, loader, mesh.file, mesh.scale);
+    mesh.mesh = std::move(read.mesh);
+    mesh.report = read.report;
+    object.surface = std::move(mesh);
   } else {
     g.only_keys({"size", "exponents"});
     SuperellipsoidObject s;
@@ -134,7 +170,8 @@ inline SceneObject read_object(const YamlNode& entry) {
   return object;
 }
 
-inline RobotScene read_scene_file(const YamlNode& root, const std::filesystem::path& base_dir) {
+inline RobotScene read_scene_file(const YamlNode& root, const std::filesystem::path& base_dir,
+                                  const SceneMeshLoader& loader) {
   root.only_keys({"name", "robot_base", "start", "fingers", "obstacles", "object"});
   RobotScene scene;
   scene.name = root.has("name") ? root.at("name").text() : "scene";
@@ -151,9 +188,9 @@ inline RobotScene read_scene_file(const YamlNode& root, const std::filesystem::p
   if (root.has("obstacles")) {
     const std::vector<YamlNode> list = root.at("obstacles").items();
     for (std::size_t i = 0; i < list.size(); ++i)
-      scene.obstacles.push_back(read_obstacle(list[i], base_dir, i));
+      scene.obstacles.push_back(read_obstacle(list[i], base_dir, i, loader));
   }
-  scene.object = read_object(root.at("object"));
+  scene.object = read_object(root.at("object"), base_dir, loader);
   try {
     validate_scene(scene);
   } catch (const InvalidArgumentError& e) {
@@ -164,17 +201,20 @@ inline RobotScene read_scene_file(const YamlNode& root, const std::filesystem::p
 
 }  // namespace detail
 
-/// Reads a scene file (mesh paths relative to its folder). Throws DescriptionError.
-[[nodiscard]] inline RobotScene load_scene_file(const std::filesystem::path& path) {
-  return detail::read_scene_file(detail::YamlNode::load(path), path.parent_path());
+/// Reads a scene file (mesh paths relative to its folder; meshes through `loader`, by default
+/// load_stl_mesh_file). Throws DescriptionError.
+[[nodiscard]] inline RobotScene load_scene_file(const std::filesystem::path& path,
+                                                const SceneMeshLoader& loader = {}) {
+  return detail::read_scene_file(detail::YamlNode::load(path), path.parent_path(), loader);
 }
 
 /// Parses the text of a scene file; `source` names it in errors, mesh paths are relative to
 /// `base_dir`.
 [[nodiscard]] inline RobotScene parse_scene_file(const std::string& text,
                                                  const std::string& source = "<scene file>",
-                                                 const std::filesystem::path& base_dir = ".") {
-  return detail::read_scene_file(detail::YamlNode::parse(text, source), base_dir);
+                                                 const std::filesystem::path& base_dir = ".",
+                                                 const SceneMeshLoader& loader = {}) {
+  return detail::read_scene_file(detail::YamlNode::parse(text, source), base_dir, loader);
 }
 
 }  // namespace igmp
