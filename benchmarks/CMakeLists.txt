@@ -13,4 +13,8 @@ add_subdirectory(baselines)
 if(IGMP_WITH_URDF AND IGMP_WITH_YAML)
   add_executable(robot_tables ${CMAKE_CURRENT_SOURCE_DIR}/robot_tables.cpp)
   target_link_libraries(robot_tables PRIVATE igmp::fcl igmp::urdf igmp::yaml igmp_warnings)
+  if(TARGET igmp::mesh)  # object meshes in OBJ, PLY and more besides STL
+    target_link_libraries(robot_tables PRIVATE igmp::mesh)
+    target_compile_definitions(robot_tables PRIVATE IGMP_BENCHMARKS_WITH_MESH)
+  endif()
 endif()

@@ -4,17 +4,25 @@
 // counts it) and of the iterations; --csv writes one row per run.
 //
 //   robot_tables --robot R.urdf --hand R.hand.yaml --runs 50 --time-limit 10
-//                --csv out.csv SCENE.yaml [SCENE.yaml ...]
+//                --csv out.csv [--object MESH ...] SCENE.yaml [SCENE.yaml ...]
+//
+// With --object (repeatable), each scene is run once per mesh, the mesh in place of the scene's
+// object: upright, its bounding box centred where the old one was in x and y, its bottom on the
+// old object's bottom; the row's scene is "<scene>/<mesh file stem>".
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#ifdef IGMP_BENCHMARKS_WITH_MESH
+#include "igmp/io/mesh/mesh_file.hpp"
+#endif
 #include "igmp/io/robot_files.hpp"
 #include "igmp/io/yaml/scene_yaml.hpp"
 #include "igmp/planning/robot_planning.hpp"
@@ -28,10 +36,42 @@ double quantile(std::vector<double> values, double q) {
   return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
+igmp::SceneMeshLoader mesh_loader() {
+#ifdef IGMP_BENCHMARKS_WITH_MESH
+  return [](const std::filesystem::path& path, double scale) {
+    return igmp::load_mesh_file(path, {.scale = scale});
+  };
+#else
+  return {};  // STL only
+#endif
+}
+
+/// `scene` with the mesh at `file` as its object (see the file comment).
+igmp::RobotScene with_object(igmp::RobotScene scene, const std::string& file) {
+  const Eigen::AlignedBox3d old_box = scene.object.bounding_box();
+  igmp::MeshObject mesh;
+  mesh.file = file;
+  igmp::MeshFile read =
+      mesh_loader() ? mesh_loader()(file, 1.0) : igmp::load_stl_mesh_file(file, 1.0);
+  mesh.mesh = std::move(read.mesh);
+  mesh.report = read.report;
+  scene.object.surface = std::move(mesh);
+  const Eigen::AlignedBox3d box = scene.object.bounding_box();
+  // Old bottom centre and new bottom centre, both in the object frame; keep the orientation.
+  const Eigen::Vector3d old_bottom(old_box.center().x(), old_box.center().y(), old_box.min().z());
+  const Eigen::Vector3d new_bottom(box.center().x(), box.center().y(), box.min().z());
+  scene.object.world_T_object.translation() +=
+      scene.object.world_T_object.linear() * (old_bottom - new_bottom);
+  scene.object.reference_point.reset();
+  scene.object.torque_length.reset();
+  scene.name += "/" + std::filesystem::path(file).stem().string();
+  return scene;
+}
+
 [[noreturn]] void usage(const std::string& message) {
   std::cerr << "robot_tables: " << message
             << "\nusage: robot_tables --robot R.urdf --hand R.hand.yaml [--runs 50] "
-               "[--time-limit 10] [--csv FILE] SCENE.yaml...\n";
+               "[--time-limit 10] [--csv FILE] [--object MESH]... SCENE.yaml...\n";
   std::exit(2);
 }
 
@@ -41,7 +81,7 @@ int main(int argc, char** argv) {
   std::string urdf, hand, csv;
   int runs = 50;
   double time_limit = 10.0;
-  std::vector<std::string> scenes;
+  std::vector<std::string> scenes, objects;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&] {
@@ -58,6 +98,8 @@ int main(int argc, char** argv) {
       runs = std::atoi(value().c_str());
     else if (arg == "--time-limit")
       time_limit = std::atof(value().c_str());
+    else if (arg == "--object")
+      objects.push_back(value());
     else if (arg.rfind("--", 0) == 0)
       usage("unknown option " + arg);
     else
@@ -80,8 +122,13 @@ int main(int argc, char** argv) {
                 context.robot().name.c_str(), runs, time_limit);
     std::printf("%-28s %-8s %8s %10s %10s %11s %11s\n", "scene", "planner", "solved", "median ms",
                 "p95 ms", "median it", "p95 it");
+    std::vector<igmp::RobotScene> cases;
     for (const std::string& file : scenes) {
-      const igmp::RobotScene scene = igmp::load_scene_file(file);
+      const igmp::RobotScene scene = igmp::load_scene_file(file, mesh_loader());
+      if (objects.empty()) cases.push_back(scene);
+      for (const std::string& object : objects) cases.push_back(with_object(scene, object));
+    }
+    for (const igmp::RobotScene& scene : cases) {
       for (const igmp::PlannerKind kind :
            {igmp::PlannerKind::kCapRrt, igmp::PlannerKind::kPcaRrt}) {
         const char* name = kind == igmp::PlannerKind::kCapRrt ? "cap-rrt" : "pca-rrt";

@@ -21,7 +21,8 @@
 ///   GraspMotionPlannerSettings::goal_local_recent_fraction; the goal trees' local samples on
 ///   every turn instead of half of them, GraspMotionPlannerSettings::goal_local_probability 1
 ///   against 0.5; the fingers' reach test before IK, GraspMotionPlannerSettings::reach_precheck;
-///   per seed the run with it first, then the one without).
+///   the fingertip refinement, GraspEvaluatorSettings::refine_fingertips; per seed the run with it
+///   first, then the one without).
 /// Every run's time is the wall time of one query on this machine, single-threaded: the per-query
 /// set-up (scene, FCL checker, pointshell, capability-map filtering) plus the search. The shared
 /// offline data (finger workspaces, the capability map, loaded from its cache) is built once before
@@ -80,7 +81,7 @@ struct Ablation {
   std::string_view what;    ///< the addition, for the table's heading
   void (*switch_off)(spacejustin::ProblemSettings&);
 };
-constexpr std::array<Ablation, 7> kAblations{{
+constexpr std::array<Ablation, 8> kAblations{{
     {"retreat", "-no-world-retreat",
      "the world -x retreat chain (`spacejustin::default_planner_settings()`)",
      [](spacejustin::ProblemSettings& s) { s.planner.retreat_world_directions.clear(); }},
@@ -105,6 +106,9 @@ constexpr std::array<Ablation, 7> kAblations{{
     {"reach", "-no-reach-check",
      "the fingers' reach test before IK (`GraspMotionPlannerSettings::reach_precheck`)",
      [](spacejustin::ProblemSettings& s) { s.planner.reach_precheck = false; }},
+    {"fingertips", "-lookup-joints",
+     "the fingertip refinement onto the contacts (`GraspEvaluatorSettings::refine_fingertips`)",
+     [](spacejustin::ProblemSettings& s) { s.grasp.refine_fingertips = false; }},
 }};
 
 double seconds_since(Clock::time_point t0) {
@@ -138,7 +142,8 @@ void usage() {
   std::cerr << "usage: thesis_tables [--runs N] [--time-limit S] [--planners LIST] [--cells LIST]\n"
                "                     [--csv FILE] [--markdown FILE] [--seed-base N]\n"
                "                     [--tables main,phases,geometry,core,\n"
-               "                               retreat,local,draws,hand,newest,every,reach]\n"
+               "                               retreat,local,draws,hand,newest,every,reach,\n"
+               "                               fingertips]\n"
                "                     [--core-goals K]\n"
                "  planners: grasp-rrt,pca-rrt,cap-rrt,sequential-ompl\n"
                "  cells: tabletop|cupboard - free|obstacles - can|bottle, e.g. tabletop-free-can\n";

@@ -12,11 +12,13 @@
 #include <variant>
 #include <vector>
 
+#include "igmp/core/random.hpp"
 #include "igmp/grasp/quality.hpp"
 #ifdef IGMP_TESTS_WITH_MESH
 #include "igmp/io/mesh/mesh_file.hpp"
 #include "igmp/io/yaml/scene_yaml.hpp"
 #endif
+#include "igmp/io/robot_files.hpp"
 #include "igmp/planning/robot_planning.hpp"
 #include "robot/robot_test_support.hpp"
 
@@ -74,7 +76,13 @@ std::string verify(igmp::RobotPlanningProblem& problem,
         "contact outside its region");
     const Eigen::Vector3d tip =
         result.grasp.object_T_hand * (hand.finger_base(f) * hand.fingertip(f, finger.joints));
-    IGMP_CHECK((tip - finger.contact_point).norm() < 0.02, "fingertip away from its contact");
+    IGMP_CHECK((tip - finger.contact_point).norm() <= 1e-9, "fingertip away from its contact");
+    const Eigen::Vector3d off = finger.contact_point - problem.pointshell().point(finger.point);
+    IGMP_CHECK(finger.joints.size() >= 3
+                   ? off.norm() <= 2e-4
+                   : std::abs(off.dot(problem.pointshell().normal(finger.point))) <= 2e-4 &&
+                         off.norm() <= 3e-3,
+               "contact away from its pointshell point");
     IGMP_CHECK(result.path.back().fingers[f] == finger.joints, "final posture is not the grasp");
   }
   IGMP_CHECK(contacts.size() >= 2u, "fewer than 2 contacts");
@@ -115,7 +123,8 @@ TEST(RobotPlanning, TheMugFromItsMeshFile) {
       const Eigen::Vector3d shift = problem.pointshell().point(0) - mug.mesh.vertices[0];
       for (const auto& finger : result.grasp.fingers) {
         if (!finger.in_contact) continue;
-        EXPECT_LT((finger.contact_point - (mug.mesh.vertices[finger.point] + shift)).norm(), 1e-12)
+        EXPECT_LT((finger.contact_point - (mug.mesh.vertices[finger.point] + shift)).norm(),
+                  finger.joints.size() >= 3 ? 2e-4 : 3e-3)
             << where;
       }
       EXPECT_LT((problem.world_T_arm() * problem.scene().object.world_T_object *
@@ -128,6 +137,75 @@ TEST(RobotPlanning, TheMugFromItsMeshFile) {
   }
 }
 #endif
+
+// Fingertips that touch: validGoal on random hand poses around the soda can (positions in the
+// hand's standoff shell, orientations by the cone rule) until 1000 grasps, for both example robots
+// from their files. Every contact finger's fingertip, by the hand's own forward kinematics at
+// the returned joints, lies within 0.2 mm of its pointshell point (a finger of two joints, the
+// Barrett-sized hand's third: within 0.2 mm of the point's tangent plane and fingertip_slide of
+// the point), and the grasp's contact point is that fingertip. Without the refinement (the
+// workspace look-up joints alone) the worst fingertip is more than 1 mm off.
+TEST(RobotPlanning, FingertipsMeetTheirContactPointsWithin0_2mm) {
+  igmp::RobotPlanningContext::Settings no_map;
+  no_map.load_capability_map = false;
+  const igmp::RobotPlanningContext spacejustin(
+      igmp::load_robot(igmp::test::iiwa_dir() / ".." / "spacejustin" / "spacejustin.urdf",
+                       igmp::test::iiwa_dir() / ".." / "spacejustin" / "spacejustin.hand.yaml"),
+      no_map);
+  const igmp::Pointshell can = igmp::make_scene_object_pointshell(igmp::SceneObject{}, {});
+  const Eigen::Vector3d half = igmp::SceneObject{}.half_extents();
+  for (const igmp::RobotPlanningContext* robot : {&context(), &spacejustin}) {
+    const igmp::TreeHand& hand = robot->hand();
+    const igmp::HandStandoff standoff = igmp::hand_standoff(hand);
+    for (const bool refine : {true, false}) {
+      igmp::GraspEvaluatorSettings settings;
+      settings.refine_fingertips = refine;
+      igmp::GraspEvaluator<igmp::TreeHand> evaluator(hand, robot->finger_workspaces(), can,
+                                                     settings);
+      igmp::Rng rng(7);
+      std::size_t grasps = 0, attempts = 0;
+      double worst = 0.0, worst_slide = 0.0;
+      while (grasps < (refine ? 1000u : 200u) && attempts < 200000) {
+        ++attempts;
+        const Eigen::Vector3d direction =
+            Eigen::Vector3d(igmp::standard_normal(rng), igmp::standard_normal(rng),
+                            igmp::standard_normal(rng))
+                .normalized();
+        const double distance = half.cwiseProduct(direction).norm() + standoff.min +
+                                igmp::uniform01(rng) * (standoff.max - standoff.min);
+        const Eigen::Isometry3d object_T_hand =
+            igmp::planner_hand_pose(hand, {}, distance * direction, rng);
+        const auto grasp = evaluator.evaluate(object_T_hand, rng);
+        if (!grasp) continue;
+        ++grasps;
+        for (std::size_t f = 0; f < grasp->fingers.size(); ++f) {
+          const auto& finger = grasp->fingers[f];
+          if (!finger.in_contact) continue;
+          const Eigen::Vector3d tip =
+              object_T_hand * (hand.finger_base(f) * hand.fingertip(f, finger.joints));
+          const Eigen::Vector3d off = tip - can.point(finger.point);
+          if (finger.joints.size() >= 3) {
+            worst = std::max(worst, off.norm());
+          } else {  // a planar finger: on the tangent plane, near the point
+            worst = std::max(worst, std::abs(off.dot(can.normal(finger.point))));
+            worst_slide = std::max(worst_slide, off.norm());
+          }
+          if (refine) {
+            EXPECT_LT((tip - finger.contact_point).norm(), 1e-12);
+          }
+        }
+      }
+      const std::string where = robot->robot().name + (refine ? " refined" : " look-up");
+      ASSERT_EQ(grasps, refine ? 1000u : 200u) << where << " after " << attempts << " poses";
+      if (refine) {
+        EXPECT_LE(worst, 2e-4) << where;
+        EXPECT_LE(worst_slide, settings.fingertip_slide) << where;
+      } else {
+        EXPECT_GT(worst, 1e-3) << where;
+      }
+    }
+  }
+}
 
 class IiwaPlanning : public ::testing::TestWithParam<std::string> {};
 

@@ -26,7 +26,10 @@ struct Grasp {
     bool in_contact = false;
     /// Index of the contact point in the object's pointshell (meaningful only when in contact).
     std::uint32_t point = 0;
-    /// Contact position in the object frame (the pointshell point `point`).
+    /// Contact position in the object frame: where the refined fingertip touches
+    /// (GraspEvaluatorSettings::refine_fingertips): within fingertip_tolerance of the pointshell
+    /// point `point`, or, for a finger of fewer than three joints, on its tangent plane within
+    /// fingertip_slide of it; the point itself without refinement.
     Eigen::Vector3d contact_point = Eigen::Vector3d::Zero();
     /// Outward unit surface normal at the contact, object frame.
     Eigen::Vector3d contact_normal = Eigen::Vector3d::Zero();
@@ -36,7 +39,7 @@ struct Grasp {
     std::vector<std::uint32_t> region;
     /// Actuated finger joints, as many as the hand's finger has (coupled joints are derived by the
     /// hand model). From the finger workspace voxel of the contact (the IK look-up table of
-    /// section 3.2) or the parked posture.
+    /// section 3.2), refined onto the contact, or the parked posture.
     Eigen::VectorXd joints;
   };
 

@@ -5,6 +5,7 @@
 /// and a collision-free finger configuration inside the regions; the result is a Grasp.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -85,6 +86,24 @@ struct GraspEvaluatorSettings {
   /// Gap kept between those capsules and the object's points [m]. >= 0; default 0.001, the
   /// library's choice.
   double object_clearance = 0.001;
+  /// Fingertips that touch: after a contact finger takes the joints of its workspace voxel (the
+  /// look-up table, a voxel's width off), damped Gauss-Newton steps on the finger's own
+  /// kinematics (Jacobian by central differences, joint limits enforced) move its fingertip onto
+  /// the contact point, and the grasp's contact point is the refined fingertip; a finger that
+  /// does not come within fingertip_tolerance (see fingertip_slide) is treated like one in
+  /// collision (another point of its region, within collision_budget). Default true; false
+  /// keeps the look-up joints (the thesis' table alone).
+  bool refine_fingertips = true;
+  /// Largest accepted distance from fingertip to contact point after refinement [m]. > 0;
+  /// default 2e-4.
+  double fingertip_tolerance = 2e-4;
+  /// Gauss-Newton steps per refinement. >= 1; default 12.
+  std::size_t fingertip_iterations = 12;
+  /// A finger of fewer than three joints cannot put its fingertip on an arbitrary point: it must
+  /// touch the surface (within fingertip_tolerance of the contact's tangent plane) within this
+  /// distance of the contact point, and the grasp's contact point is where it touches [m].
+  /// >= fingertip_tolerance; default 0.003 (about the pointshell spacing).
+  double fingertip_slide = 0.003;
 };
 
 /// Why an evaluation ended.
@@ -138,6 +157,8 @@ struct GraspEvaluationReport {
   double icr_quality = 0.0;
   /// Re-picks used by the collision-free configuration search.
   std::size_t collision_repicks = 0;
+  /// Contact-finger refinements that ended farther than fingertip_tolerance from their point.
+  std::size_t fingertip_misses = 0;
 };
 
 /// Thesis Alg. 3 `validGoal` with reachable ICRs (section 3.2), for any igmp::Hand.
@@ -169,7 +190,9 @@ struct GraspEvaluationReport {
 ///    task_wrench_radius; a prototype not above that radius: nullopt (kBelowTaskWrench));
 ///    Q_ICR = product of region sizes (eq. 3.1); below min_icr_quality: nullopt (kLowIcrQuality).
 /// 4. Collision-free finger configuration: contact fingers start at the prototype points with the
-///    joints of their workspace voxels (the IK look-up table), fingers without a region are parked
+///    joints of their workspace voxels (the IK look-up table), refined until the fingertip is on
+///    its point (refine_fingertips; a finger that misses counts as a violation below), fingers
+///    without a region are parked
 ///    at the first collision-free posture out of {open_joints() if the hand has it, straight
 ///    (lower limits, first joint centred), curled (upper limits, first joint centred), lower
 ///    limits, upper limits, mid range}. While a finger hits the palm, another finger or (with
@@ -299,7 +322,8 @@ class GraspEvaluator {
       Grasp::Finger& finger = grasp.fingers[active_[a]];
       finger.in_contact = true;
       finger.point = chosen_[a];
-      finger.contact_point = shell_->point(chosen_[a]);
+      finger.contact_point =
+          settings_.refine_fingertips ? touch_[active_[a]] : shell_->point(chosen_[a]);
       finger.contact_normal = shell_->normal(chosen_[a]);
       const auto region = icr_.region(a);
       finger.region.assign(region.begin(), region.end());
@@ -336,6 +360,13 @@ class GraspEvaluator {
     if (s.collision_budget < 1)
       throw InvalidArgumentError("settings.collision_budget", "must be >= 1, got 0");
     require_non_negative(s.object_clearance, "settings.object_clearance");
+    require_positive(s.fingertip_tolerance, "settings.fingertip_tolerance");
+    if (!(s.fingertip_slide >= s.fingertip_tolerance) || !std::isfinite(s.fingertip_slide))
+      throw InvalidArgumentError(
+          "settings.fingertip_slide",
+          "must be finite and >= fingertip_tolerance, got " + std::to_string(s.fingertip_slide));
+    if (s.fingertip_iterations < 1)
+      throw InvalidArgumentError("settings.fingertip_iterations", "must be >= 1, got 0");
     return s;
   }
 
@@ -494,6 +525,14 @@ class GraspEvaluator {
     const std::size_t m = active_.size();
     chosen_.assign(current_.begin(), current_.end());
     joints_.resize(n);
+    base_T_object_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      base_T_object_[i] = (object_T_hand * hand_->finger_base(i)).inverse(Eigen::Isometry);
+    off_target_.assign(n, false);
+    missed_tip_.resize(n);
+    touch_.resize(n);
+    tried_.resize(m);
+    for (auto& t : tried_) t.clear();
     slot_of_.assign(n, kParked);
     posture_.assign(n, 0);
     for (std::size_t a = 0; a < m; ++a) slot_of_[active_[a]] = a;
@@ -509,7 +548,9 @@ class GraspEvaluator {
         const FingerShape& s = shapes_[i];
         const bool parked = slot_of_[i] == kParked;
         const std::size_t checked = parked ? s.count : s.count - s.object_exempt;
-        if (collision_.hits_palm(s) || !clear_of_object(s, 0, checked, object_T_hand)) culprit = i;
+        if (off_target_[i] || collision_.hits_palm(s) ||
+            !clear_of_object(s, 0, checked, object_T_hand))
+          culprit = i;
       }
       for (std::size_t i = 0; i < n && culprit == kParked; ++i)
         for (std::size_t k = i + 1; k < n && culprit == kParked; ++k)
@@ -557,7 +598,26 @@ class GraspEvaluator {
           return false;
         }
         std::uint32_t pick = chosen_[a];
-        while (pick == chosen_[a]) pick = region[uniform_index(rng, region.size())];
+        if (off_target_[move]) {
+          // A fingertip that missed its point: the region point nearest to where it ended up
+          // (on the finger's reach), not yet tried in this evaluation.
+          tried_[a].push_back(chosen_[a]);
+          double best = std::numeric_limits<double>::infinity();
+          for (const std::uint32_t p : region) {
+            if (std::find(tried_[a].begin(), tried_[a].end(), p) != tried_[a].end()) continue;
+            const double d = (shell_->point(p) - missed_tip_[move]).squaredNorm();
+            if (d < best) {
+              best = d;
+              pick = p;
+            }
+          }
+          if (pick == chosen_[a]) {
+            report_.collision_repicks = repicks;
+            return false;  // every point of the region was tried
+          }
+        } else {
+          while (pick == chosen_[a]) pick = region[uniform_index(rng, region.size())];
+        }
         chosen_[a] = pick;
       }
       update_finger(move);
@@ -574,8 +634,60 @@ class GraspEvaluator {
       const std::uint32_t voxel = voxel_of(i, chosen_[a]);
       // Regions grow only inside the reachable points, so every region point has a voxel.
       joints_[i] = (*workspaces_)[i].voxel(voxel).joints;
+      if (settings_.refine_fingertips) {
+        off_target_[i] = !refine_fingertip(i, base_T_object_[i] * shell_->point(chosen_[a]),
+                                           base_T_object_[i].linear() * shell_->normal(chosen_[a]));
+        touch_[i] = base_T_object_[i].inverse(Eigen::Isometry) * hand_->fingertip(i, joints_[i]);
+        if (off_target_[i]) {
+          ++report_.fingertip_misses;
+          missed_tip_[i] = touch_[i];
+        }
+      }
     }
     shapes_[i] = collision_.finger_shape(i, joints_[i]);
+  }
+
+  /// Moves joints_[i] so that finger i's fingertip reaches `target` (finger base frame, surface
+  /// normal `normal` there): damped Gauss-Newton on the residual W (target - tip) with
+  /// W = I + 29 n n^T (the surface distance weighs 30 times the slide along it), dq = J^T (J J^T +
+  /// lambda^2 I)^-1 W e with lambda = 1e-3 (bounded steps for a stretched finger), J = W d tip/dq
+  /// by central differences (h = 1e-6 rad), steps clamped to the joint limits and to 0.2 rad per
+  /// joint. A finger of three or more joints must end within fingertip_tolerance of the target; one
+  /// of fewer joints (its fingertip moves on a surface, e.g. a planar finger) must end within
+  /// fingertip_tolerance of the target's tangent plane and within fingertip_slide of the target.
+  bool refine_fingertip(std::size_t i, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& normal) {
+    Joints& q = joints_[i];
+    const Joints lo = hand_->finger_lower_limits(i), hi = hand_->finger_upper_limits(i);
+    const Eigen::Index dof = q.size();
+    constexpr double kStep = 1e-6, kDamping = 1e-3, kMaxJointStep = 0.2, kNormalWeight = 30.0;
+    const Eigen::Matrix3d weight =
+        Eigen::Matrix3d::Identity() + (kNormalWeight - 1.0) * normal * normal.transpose();
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, dof);
+    for (std::size_t it = 0;; ++it) {
+      const Eigen::Vector3d error = target - Eigen::Vector3d(hand_->fingertip(i, q));
+      const double off_surface = std::abs(normal.dot(error));
+      if (error.norm() <= settings_.fingertip_tolerance) return true;
+      if (dof < 3 && off_surface <= settings_.fingertip_tolerance &&
+          error.norm() <= settings_.fingertip_slide)
+        return true;
+      if (it == settings_.fingertip_iterations) return false;
+      for (Eigen::Index k = 0; k < dof; ++k) {
+        Joints plus = q, minus = q;
+        plus(k) += kStep;
+        minus(k) -= kStep;
+        jacobian.col(k) = weight *
+                          (Eigen::Vector3d(hand_->fingertip(i, plus)) -
+                           Eigen::Vector3d(hand_->fingertip(i, minus))) /
+                          (2.0 * kStep);
+      }
+      const Eigen::Matrix3d jjt =
+          jacobian * jacobian.transpose() + kDamping * kDamping * Eigen::Matrix3d::Identity();
+      Eigen::VectorXd step = jacobian.transpose() * jjt.ldlt().solve(weight * error);
+      const double largest = step.cwiseAbs().maxCoeff();
+      if (largest > kMaxJointStep) step *= kMaxJointStep / largest;
+      for (Eigen::Index k = 0; k < dof; ++k) q(k) = std::clamp(q(k) + step(k), lo(k), hi(k));
+    }
   }
 
   static constexpr std::size_t kParked = std::numeric_limits<std::size_t>::max();
@@ -599,6 +711,11 @@ class GraspEvaluator {
   std::vector<Wrench> wrenches_, shrunk_, normal_wrenches_;
   std::vector<std::vector<std::uint32_t>> candidates_;
   std::vector<Joints> joints_;
+  std::vector<Eigen::Isometry3d> base_T_object_;   // per finger, at the evaluated hand pose
+  std::vector<bool> off_target_;                   // contact finger whose refinement missed
+  std::vector<Eigen::Vector3d> missed_tip_;        // where its fingertip ended (object frame)
+  std::vector<Eigen::Vector3d> touch_;             // refined fingertip of a contact finger
+  std::vector<std::vector<std::uint32_t>> tried_;  // per active finger: points that missed
   std::vector<std::size_t> slot_of_, posture_;
   std::vector<FingerShape> shapes_;
 };
