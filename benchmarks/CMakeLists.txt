@@ -13,8 +13,14 @@ add_subdirectory(baselines)
 if(IGMP_WITH_URDF AND IGMP_WITH_YAML)
   add_executable(robot_tables ${CMAKE_CURRENT_SOURCE_DIR}/robot_tables.cpp)
   target_link_libraries(robot_tables PRIVATE igmp::fcl igmp::urdf igmp::yaml igmp_warnings)
+  # Precision and recall of a robot's capability map against IK and the collision check.
+  add_executable(capability_map_recall ${CMAKE_CURRENT_SOURCE_DIR}/capability_map_recall.cpp)
+  target_link_libraries(capability_map_recall PRIVATE igmp::fcl igmp::urdf igmp::yaml
+                                                      igmp_warnings)
   if(TARGET igmp::mesh)  # object meshes in OBJ, PLY and more besides STL
-    target_link_libraries(robot_tables PRIVATE igmp::mesh)
-    target_compile_definitions(robot_tables PRIVATE IGMP_BENCHMARKS_WITH_MESH)
+    foreach(tool robot_tables capability_map_recall)
+      target_link_libraries(${tool} PRIVATE igmp::mesh)
+      target_compile_definitions(${tool} PRIVATE IGMP_BENCHMARKS_WITH_MESH)
+    endforeach()
   endif()
 endif()

@@ -1,6 +1,7 @@
 /// @file fuzz_mesh_pointshell.cpp
 /// libFuzzer target: pointshell construction from arbitrary triangle meshes (area sampling), and
-/// the mesh check orient_mesh followed by the vertex pointshell.
+/// the mesh check orient_mesh followed by the vertex pointshell, the mesh object's pointshell
+/// (make_mesh_object_pointshell) and its collision margin (padded).
 ///
 /// Input layout (missing bytes read as zero):
 ///   byte 0      flags: bits 0-3 k_nearest (0 = radius graph), bit 4 raw-double vertices,
@@ -11,14 +12,19 @@
 ///               included) when bit 4 is set, else int16 millimetres (well-formed small meshes)
 ///   rest        triangles, 3 bytes each: vertex indices, possibly out of range
 /// The only acceptable outcomes are a Pointshell satisfying its invariants, an oriented mesh whose
-/// indices are valid and which a second orient_mesh leaves unchanged, or
-/// igmp::InvalidArgumentError; anything else is a finding.
+/// indices are valid and which a second orient_mesh leaves unchanged, a padded mesh with the same
+/// triangles and finite vertices moved by at most 5 margins, or igmp::InvalidArgumentError;
+/// anything else is a finding.
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <random>
+#include <variant>
 
 #include "igmp/geometry/mesh_orientation.hpp"
 #include "igmp/geometry/pointshell_generators.hpp"
@@ -105,6 +111,34 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check_invariants(igmp::make_mesh_vertex_pointshell(oriented));
     } catch (const igmp::InvalidArgumentError&) {
       // normals that cancel at a vertex (a fold)
+    }
+    // The mesh as an object: its collision margin keeps the triangles and moves every vertex by
+    // at most 5 margins; its pointshell (vertices or resampled, at a spacing that bounds the
+    // sample count) satisfies the invariants.
+    try {
+      constexpr double kMargin = 0.005;
+      const igmp::Shape grown =
+          igmp::padded(igmp::Shape{oriented, Eigen::Isometry3d::Identity(), "mesh"}, kMargin);
+      const auto& g = std::get<igmp::TriangleMesh>(grown.geometry);
+      if (g.triangles != oriented.triangles || g.vertices.size() != oriented.vertices.size())
+        std::abort();
+      for (std::size_t v = 0; v < g.vertices.size(); ++v)
+        if (!g.vertices[v].allFinite() ||
+            (g.vertices[v] - oriented.vertices[v]).norm() > 5.0 * kMargin * (1.0 + 1e-9))
+          std::abort();
+    } catch (const igmp::InvalidArgumentError&) {
+      // normals that cancel at a vertex
+    }
+    try {
+      Eigen::AlignedBox3d box;
+      for (const auto& v : oriented.vertices) box.extend(v);
+      igmp::PointshellSettings object = settings;
+      object.mesh_shell = static_cast<igmp::MeshShell>(flags % 3);
+      object.spacing = std::max(settings.spacing, box.diagonal().norm() / 20.0);
+      if (std::isfinite(object.spacing))
+        check_invariants(igmp::make_mesh_object_pointshell(oriented, object));
+    } catch (const igmp::InvalidArgumentError&) {
+      // a fold, a mesh too coarse for kVertices, a spacing the shell cannot take
     }
   } catch (const igmp::InvalidArgumentError&) {
     // the expected rejection of a bad mesh

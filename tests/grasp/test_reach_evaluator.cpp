@@ -134,7 +134,8 @@ void check_grasp(const igmp::Grasp& grasp, const igmp::Pointshell& shell,
     contacts.push_back(f.point);
     product *= static_cast<double>(f.region.size());
     ASSERT_LT(f.point, shell.size());
-    EXPECT_EQ(f.contact_point, shell.point(f.point));
+    // The refined fingertip touches its point (3-joint fingers: within fingertip_tolerance).
+    EXPECT_LE((f.contact_point - shell.point(f.point)).norm(), s.fingertip_tolerance);
     EXPECT_EQ(f.contact_normal, shell.normal(f.point));
     // The contact lies in its region; the region lies in the finger's reachable points.
     EXPECT_NE(std::find(f.region.begin(), f.region.end(), f.point), f.region.end());
@@ -142,12 +143,14 @@ void check_grasp(const igmp::Grasp& grasp, const igmp::Pointshell& shell,
     for (const auto& rp : reachable.fingers[i]) reach.push_back(rp.point);
     for (const std::uint32_t r : f.region)
       ASSERT_TRUE(std::binary_search(reach.begin(), reach.end(), r)) << "finger " << i << " " << r;
-    // The finger's FK (contact on the fingertip sphere's pad) is within one voxel diagonal of
-    // the contact point, and the 45-degree test holds for its force direction.
+    // The finger's FK (contact on the fingertip sphere's pad) is the contact point, within one
+    // voxel diagonal of the pointshell point, and the 45-degree test holds for its force
+    // direction.
     const Eigen::Isometry3d base_T_object = (pose * hand().finger_base(i)).inverse(Eigen::Isometry);
     const Eigen::Vector3d fd = hand().force_direction(i, f.joints);
     const Eigen::Vector3d tip = hand().fingertip(i, f.joints) + hand().fingertip_radius() * fd;
-    EXPECT_LE((base_T_object * f.contact_point - tip).norm(), std::sqrt(3.0) * res + 1e-12)
+    EXPECT_LE((base_T_object * f.contact_point - tip).norm(), 1e-12) << "finger " << i;
+    EXPECT_LE((base_T_object * shell.point(f.point) - tip).norm(), std::sqrt(3.0) * res + 1e-12)
         << "finger " << i;
     EXPECT_GE((-(base_T_object.linear() * f.contact_normal)).dot(fd),
               std::cos(std::numbers::pi / 4.0) - 1e-12);

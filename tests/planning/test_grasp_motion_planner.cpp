@@ -230,7 +230,8 @@ TEST(GraspMotionPlanner, SameSeedGivesTheIdenticalPath) {
 // attempts (post-processing keeps the deadline and cancel flags, not the iteration limit). The
 // run: CAP-RRT with one hand-pose draw per findGoal and no open-hand test before IK
 // (first_goal_pose_draws = 1, hand_pose_precheck = false: the settings under which this run shows
-// the difference), tabletop can with obstacles, seed 6, solved in 12 iterations; without vertex
+// the difference) and the look-up finger joints (refine_fingertips = false, the validGoal this
+// run was found with), tabletop can with obstacles, seed 6, solved in 12 iterations; without vertex
 // reduction the random shortcuts do all the shortening, so a shortcut phase cut at N attempts
 // returns another path (when shortcut_path gets the planner's stop condition with its iteration
 // limit: 14 waypoints instead of 13). Of the runs solved in under 100 iterations on the four
@@ -242,6 +243,7 @@ TEST(GraspMotionPlanner, SolvedRunIsTheSameInAnyLargerBudget) {
   settings.planner.seed = 6;
   settings.planner.first_goal_pose_draws = 1;
   settings.planner.hand_pose_precheck = false;
+  settings.grasp.refine_fingertips = false;
   settings.planner.shortcut_settings.vertex_reduction = false;
   const sj::SceneCell cell{sj::SceneKind::kTabletop, true, sj::ObjectKind::kSodaCan};
   sj::PlanningProblem large(context(), cell, settings);

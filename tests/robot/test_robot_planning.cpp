@@ -75,7 +75,10 @@ std::string verify(igmp::RobotPlanningProblem& problem,
         std::find(finger.region.begin(), finger.region.end(), finger.point) != finger.region.end(),
         "contact outside its region");
     const Eigen::Vector3d tip =
-        result.grasp.object_T_hand * (hand.finger_base(f) * hand.fingertip(f, finger.joints));
+        result.grasp.object_T_hand *
+        (hand.finger_base(f) *
+         (hand.fingertip(f, finger.joints) + context().finger_workspaces()[f].contact_offset() *
+                                                 hand.force_direction(f, finger.joints)));
     IGMP_CHECK((tip - finger.contact_point).norm() <= 1e-9, "fingertip away from its contact");
     const Eigen::Vector3d off = finger.contact_point - problem.pointshell().point(finger.point);
     IGMP_CHECK(finger.joints.size() >= 3
@@ -182,7 +185,10 @@ TEST(RobotPlanning, FingertipsMeetTheirContactPointsWithin0_2mm) {
           const auto& finger = grasp->fingers[f];
           if (!finger.in_contact) continue;
           const Eigen::Vector3d tip =
-              object_T_hand * (hand.finger_base(f) * hand.fingertip(f, finger.joints));
+              object_T_hand *
+              (hand.finger_base(f) *
+               (hand.fingertip(f, finger.joints) + robot->finger_workspaces()[f].contact_offset() *
+                                                       hand.force_direction(f, finger.joints)));
           const Eigen::Vector3d off = tip - can.point(finger.point);
           if (finger.joints.size() >= 3) {
             worst = std::max(worst, off.norm());

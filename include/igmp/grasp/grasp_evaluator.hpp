@@ -637,7 +637,7 @@ class GraspEvaluator {
       if (settings_.refine_fingertips) {
         off_target_[i] = !refine_fingertip(i, base_T_object_[i] * shell_->point(chosen_[a]),
                                            base_T_object_[i].linear() * shell_->normal(chosen_[a]));
-        touch_[i] = base_T_object_[i].inverse(Eigen::Isometry) * hand_->fingertip(i, joints_[i]);
+        touch_[i] = base_T_object_[i].inverse(Eigen::Isometry) * contact_of(i, joints_[i]);
         if (off_target_[i]) {
           ++report_.fingertip_misses;
           missed_tip_[i] = touch_[i];
@@ -647,13 +647,24 @@ class GraspEvaluator {
     shapes_[i] = collision_.finger_shape(i, joints_[i]);
   }
 
-  /// Moves joints_[i] so that finger i's fingertip reaches `target` (finger base frame, surface
-  /// normal `normal` there): damped Gauss-Newton on the residual W (target - tip) with
-  /// W = I + 29 n n^T (the surface distance weighs 30 times the slide along it), dq = J^T (J J^T +
-  /// lambda^2 I)^-1 W e with lambda = 1e-3 (bounded steps for a stretched finger), J = W d tip/dq
-  /// by central differences (h = 1e-6 rad), steps clamped to the joint limits and to 0.2 rad per
-  /// joint. A finger of three or more joints must end within fingertip_tolerance of the target; one
-  /// of fewer joints (its fingertip moves on a surface, e.g. a planar finger) must end within
+  /// Finger i's contact point at `q` in its base frame: fingertip() plus the workspace's contact
+  /// offset along the force direction (FingerWorkspace::contact_offset, e.g. a fingertip
+  /// sphere's radius), the point the workspace voxels hold.
+  [[nodiscard]] Eigen::Vector3d contact_of(std::size_t i, const Joints& q) const {
+    const double offset = (*workspaces_)[i].contact_offset();
+    const Eigen::Vector3d tip = hand_->fingertip(i, q);
+    return offset > 0.0
+               ? Eigen::Vector3d(tip + offset * Eigen::Vector3d(hand_->force_direction(i, q)))
+               : tip;
+  }
+
+  /// Moves joints_[i] so that finger i's contact point (contact_of) reaches `target` (finger base
+  /// frame, surface normal `normal` there): damped Gauss-Newton on the residual W (target - tip)
+  /// with W = I + 29 n n^T (the surface distance weighs 30 times the slide along it), dq = J^T (J
+  /// J^T + lambda^2 I)^-1 W e with lambda = 1e-3 (bounded steps for a stretched finger), J = W d
+  /// tip/dq by central differences (h = 1e-6 rad), steps clamped to the joint limits and to 0.2 rad
+  /// per joint. A finger of three or more joints must end within fingertip_tolerance of the target;
+  /// one of fewer joints (its fingertip moves on a surface, e.g. a planar finger) must end within
   /// fingertip_tolerance of the target's tangent plane and within fingertip_slide of the target.
   bool refine_fingertip(std::size_t i, const Eigen::Vector3d& target,
                         const Eigen::Vector3d& normal) {
@@ -665,7 +676,7 @@ class GraspEvaluator {
         Eigen::Matrix3d::Identity() + (kNormalWeight - 1.0) * normal * normal.transpose();
     Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, dof);
     for (std::size_t it = 0;; ++it) {
-      const Eigen::Vector3d error = target - Eigen::Vector3d(hand_->fingertip(i, q));
+      const Eigen::Vector3d error = target - contact_of(i, q);
       const double off_surface = std::abs(normal.dot(error));
       if (error.norm() <= settings_.fingertip_tolerance) return true;
       if (dof < 3 && off_surface <= settings_.fingertip_tolerance &&
@@ -676,10 +687,7 @@ class GraspEvaluator {
         Joints plus = q, minus = q;
         plus(k) += kStep;
         minus(k) -= kStep;
-        jacobian.col(k) = weight *
-                          (Eigen::Vector3d(hand_->fingertip(i, plus)) -
-                           Eigen::Vector3d(hand_->fingertip(i, minus))) /
-                          (2.0 * kStep);
+        jacobian.col(k) = weight * (contact_of(i, plus) - contact_of(i, minus)) / (2.0 * kStep);
       }
       const Eigen::Matrix3d jjt =
           jacobian * jacobian.transpose() + kDamping * kDamping * Eigen::Matrix3d::Identity();
