@@ -214,7 +214,10 @@ void check_object(const igmp::Pointshell& shell, double radius, std::size_t min_
   GraspEvaluator<Hand> evaluator(hand(), workspaces(), shell, s);
   igmp::Rng rng(2026);
   std::size_t valid = 0;
-  for (const auto& pose : side_poses(radius + 0.14)) {
+  std::vector<Eigen::Isometry3d> poses;
+  for (const double standoff : {0.13, 0.14, 0.15})
+    for (const auto& pose : side_poses(radius + standoff)) poses.push_back(pose);
+  for (const auto& pose : poses) {
     const auto grasp = evaluator.evaluate(pose, rng);
     const auto& report = evaluator.last_report();
     EXPECT_EQ(report.reaching_fingers, evaluator.reaching_fingers(pose));

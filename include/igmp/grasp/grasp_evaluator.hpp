@@ -668,6 +668,13 @@ class GraspEvaluator {
   /// fingertip_tolerance of the target's tangent plane and within fingertip_slide of the target.
   bool refine_fingertip(std::size_t i, const Eigen::Vector3d& target,
                         const Eigen::Vector3d& normal) {
+    if (!refine_onto(i, target, normal)) return false;
+    // The refined finger must still push into the surface within the reachability cone.
+    return -normal.dot(Eigen::Vector3d(hand_->force_direction(i, joints_[i]))) >=
+           std::cos(settings_.reachability.max_angle);
+  }
+
+  bool refine_onto(std::size_t i, const Eigen::Vector3d& target, const Eigen::Vector3d& normal) {
     Joints& q = joints_[i];
     const Joints lo = hand_->finger_lower_limits(i), hi = hand_->finger_upper_limits(i);
     const Eigen::Index dof = q.size();
