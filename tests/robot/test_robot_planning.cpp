@@ -24,6 +24,16 @@
 
 namespace {
 
+#ifdef IGMP_SANITIZED
+// The sanitizer build (several times slower) checks fewer grasps and seeds; the full counts run in
+// the normal build.
+constexpr std::size_t kRefinedGrasps = 100, kLookUpGrasps = 200;
+constexpr std::uint64_t kMugSeeds = 1;
+#else
+constexpr std::size_t kRefinedGrasps = 1000, kLookUpGrasps = 200;
+constexpr std::uint64_t kMugSeeds = 3;
+#endif
+
 const igmp::RobotPlanningContext& context() {
   static const igmp::RobotPlanningContext shared = [] {
     igmp::RobotPlanningContext::Settings settings;
@@ -99,8 +109,8 @@ std::string verify(igmp::RobotPlanningProblem& problem,
 
 #ifdef IGMP_TESTS_WITH_MESH
 // A mesh object (the mug of examples/objects, OBJ through igmp::mesh): both planners solve three
-// seeds each and every plan holds (verify), the pointshell is the mug's own vertices, and the
-// contacts lie on the mesh's vertices.
+// seeds each (one in the sanitizer build) and every plan holds (verify), the pointshell is the
+// mug's own vertices, and the contacts lie on the mesh's vertices.
 TEST(RobotPlanning, TheMugFromItsMeshFile) {
   const igmp::SceneMeshLoader loader = [](const std::filesystem::path& path, double scale) {
     return igmp::load_mesh_file(path, {.scale = scale});
@@ -110,7 +120,7 @@ TEST(RobotPlanning, TheMugFromItsMeshFile) {
   const auto& mug = std::get<igmp::MeshObject>(scene.object.surface);
   EXPECT_TRUE(mug.report.watertight());
   for (const igmp::PlannerKind kind : {igmp::PlannerKind::kCapRrt, igmp::PlannerKind::kPcaRrt}) {
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= kMugSeeds; ++seed) {
       igmp::RobotProblemSettings settings;
       settings.planner_kind = kind;
       settings.planner.seed = seed;
@@ -142,7 +152,8 @@ TEST(RobotPlanning, TheMugFromItsMeshFile) {
 #endif
 
 // Fingertips that touch: validGoal on random hand poses around the soda can (positions in the
-// hand's standoff shell, orientations by the cone rule) until 1000 grasps, for both example robots
+// hand's standoff shell, orientations by the cone rule) until 1000 grasps (100 in the sanitizer
+// build), for both example robots
 // from their files. Every contact finger's fingertip, by the hand's own forward kinematics at
 // the returned joints, lies within 0.2 mm of its pointshell point (a finger of two joints, the
 // Barrett-sized hand's third: within 0.2 mm of the point's tangent plane and fingertip_slide of
@@ -168,7 +179,7 @@ TEST(RobotPlanning, FingertipsMeetTheirContactPointsWithin0_2mm) {
       igmp::Rng rng(7);
       std::size_t grasps = 0, attempts = 0;
       double worst = 0.0, worst_slide = 0.0;
-      while (grasps < (refine ? 1000u : 200u) && attempts < 200000) {
+      while (grasps < (refine ? kRefinedGrasps : kLookUpGrasps) && attempts < 200000) {
         ++attempts;
         const Eigen::Vector3d direction =
             Eigen::Vector3d(igmp::standard_normal(rng), igmp::standard_normal(rng),
@@ -202,7 +213,8 @@ TEST(RobotPlanning, FingertipsMeetTheirContactPointsWithin0_2mm) {
         }
       }
       const std::string where = robot->robot().name + (refine ? " refined" : " look-up");
-      ASSERT_EQ(grasps, refine ? 1000u : 200u) << where << " after " << attempts << " poses";
+      ASSERT_EQ(grasps, refine ? kRefinedGrasps : kLookUpGrasps)
+          << where << " after " << attempts << " poses";
       if (refine) {
         EXPECT_LE(worst, 2e-4) << where;
         EXPECT_LE(worst_slide, settings.fingertip_slide) << where;
