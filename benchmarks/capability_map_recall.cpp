@@ -25,13 +25,11 @@
 #include <string>
 #include <vector>
 
-#ifdef IGMP_BENCHMARKS_WITH_MESH
-#include "igmp/io/mesh/mesh_file.hpp"
-#endif
 #include "igmp/core/random.hpp"
 #include "igmp/io/robot_files.hpp"
 #include "igmp/io/yaml/scene_yaml.hpp"
 #include "igmp/planning/robot_planning.hpp"
+#include "scene_mesh_loader.hpp"
 
 namespace {
 
@@ -41,16 +39,6 @@ namespace {
                "[--seed N] [--map PATH] [--fk-samples N] [--ik-attempts N] [--min-neighbors N] "
                "[--csv FILE] SCENE.yaml...\n";
   std::exit(2);
-}
-
-igmp::SceneMeshLoader mesh_loader() {
-#ifdef IGMP_BENCHMARKS_WITH_MESH
-  return [](const std::filesystem::path& path, double scale) {
-    return igmp::load_mesh_file(path, {.scale = scale});
-  };
-#else
-  return {};  // STL only
-#endif
 }
 
 }  // namespace
@@ -125,8 +113,8 @@ int main(int argc, char** argv) {
     }
     for (const std::string& file : scenes) {
       igmp::RobotProblemSettings settings;  // CAP-RRT, the planner's checker and rules
-      igmp::RobotPlanningProblem problem(context, igmp::load_scene_file(file, mesh_loader()),
-                                         settings);
+      igmp::RobotPlanningProblem problem(
+          context, igmp::load_scene_file(file, igmp::bench::scene_mesh_loader()), settings);
       const igmp::RobotScene& scene = problem.scene();  // in the arm's base frame
       const Eigen::Vector3d half = scene.object.half_extents();
       const igmp::HollowBoxSettings region = igmp::hollow_box_for_hand(

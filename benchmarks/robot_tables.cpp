@@ -20,12 +20,10 @@
 #include <string>
 #include <vector>
 
-#ifdef IGMP_BENCHMARKS_WITH_MESH
-#include "igmp/io/mesh/mesh_file.hpp"
-#endif
 #include "igmp/io/robot_files.hpp"
 #include "igmp/io/yaml/scene_yaml.hpp"
 #include "igmp/planning/robot_planning.hpp"
+#include "scene_mesh_loader.hpp"
 
 namespace {
 
@@ -36,23 +34,12 @@ double quantile(std::vector<double> values, double q) {
   return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-igmp::SceneMeshLoader mesh_loader() {
-#ifdef IGMP_BENCHMARKS_WITH_MESH
-  return [](const std::filesystem::path& path, double scale) {
-    return igmp::load_mesh_file(path, {.scale = scale});
-  };
-#else
-  return {};  // STL only
-#endif
-}
-
 /// `scene` with the mesh at `file` as its object (see the file comment).
 igmp::RobotScene with_object(igmp::RobotScene scene, const std::string& file) {
   const Eigen::AlignedBox3d old_box = scene.object.bounding_box();
   igmp::MeshObject mesh;
   mesh.file = file;
-  igmp::MeshFile read =
-      mesh_loader() ? mesh_loader()(file, 1.0) : igmp::load_stl_mesh_file(file, 1.0);
+  igmp::MeshFile read = igmp::bench::scene_mesh_loader()(file, 1.0);
   mesh.mesh = std::move(read.mesh);
   mesh.report = read.report;
   scene.object.surface = std::move(mesh);
@@ -124,7 +111,7 @@ int main(int argc, char** argv) {
                 "p95 ms", "median it", "p95 it");
     std::vector<igmp::RobotScene> cases;
     for (const std::string& file : scenes) {
-      const igmp::RobotScene scene = igmp::load_scene_file(file, mesh_loader());
+      const igmp::RobotScene scene = igmp::load_scene_file(file, igmp::bench::scene_mesh_loader());
       if (objects.empty()) cases.push_back(scene);
       for (const std::string& object : objects) cases.push_back(with_object(scene, object));
     }

@@ -231,11 +231,9 @@ int plan_for_robot_files(const Options& options) {
   settings.planner.seed = options.seed;
   if (!options.quiet) settings.planner.progress = print_planner_progress;
 #ifdef IGMP_EXAMPLES_WITH_MESH
-  const igmp::SceneMeshLoader mesh_loader = [](const std::filesystem::path& path, double scale) {
-    return igmp::load_mesh_file(path, {.scale = scale});
-  };
+  const igmp::SceneMeshLoader mesh_loader = igmp::load_scaled_mesh_file;
 #else
-  const igmp::SceneMeshLoader mesh_loader;  // STL only
+  const igmp::SceneMeshLoader mesh_loader = igmp::load_stl_mesh_file;
 #endif
   igmp::RobotScene scene = igmp::load_scene_file(options.scene, mesh_loader);
   if (const auto* mesh = std::get_if<igmp::MeshObject>(&scene.object.surface)) {

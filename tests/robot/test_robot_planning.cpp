@@ -112,11 +112,8 @@ std::string verify(igmp::RobotPlanningProblem& problem,
 // seeds each (one in the sanitizer build) and every plan holds (verify), the pointshell is the
 // mug's own vertices, and the contacts lie on the mesh's vertices.
 TEST(RobotPlanning, TheMugFromItsMeshFile) {
-  const igmp::SceneMeshLoader loader = [](const std::filesystem::path& path, double scale) {
-    return igmp::load_mesh_file(path, {.scale = scale});
-  };
-  const igmp::RobotScene scene =
-      igmp::load_scene_file(igmp::test::iiwa_dir() / "scenes" / "tabletop-mug.yaml", loader);
+  const igmp::RobotScene scene = igmp::load_scene_file(
+      igmp::test::iiwa_dir() / "scenes" / "tabletop-mug.yaml", igmp::load_scaled_mesh_file);
   const auto& mug = std::get<igmp::MeshObject>(scene.object.surface);
   EXPECT_TRUE(mug.report.watertight());
   for (const igmp::PlannerKind kind : {igmp::PlannerKind::kCapRrt, igmp::PlannerKind::kPcaRrt}) {

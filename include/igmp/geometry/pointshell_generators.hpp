@@ -368,6 +368,9 @@ inline void thin_points(std::vector<Vector3>& points, std::vector<Vector3>& norm
 [[nodiscard]] inline Pointshell make_mesh_object_pointshell(const TriangleMesh& mesh,
                                                             const PointshellSettings& settings) {
   detail::validate_pointshell_settings(settings);
+  Rng rng(1);
+  if (settings.mesh_shell == MeshShell::kResampled)
+    return make_mesh_pointshell(mesh, rng, settings);
   const Pointshell vertices = make_mesh_vertex_pointshell(mesh);  // checks the mesh
   const double longest = longest_mesh_edge(mesh);
   const bool fine_enough = longest <= 2.0 * settings.spacing;
@@ -387,7 +390,6 @@ inline void thin_points(std::vector<Vector3>& points, std::vector<Vector3>& norm
     if (static_cast<double>(vertices.size()) <= 4.0 * area / (settings.spacing * settings.spacing))
       return vertices;
   }
-  Rng rng(1);
   return make_mesh_pointshell(mesh, rng, settings);
 }
 

@@ -681,7 +681,9 @@ class GraspEvaluator {
     constexpr double kStep = 1e-6, kDamping = 1e-3, kMaxJointStep = 0.2, kNormalWeight = 30.0;
     const Eigen::Matrix3d weight =
         Eigen::Matrix3d::Identity() + (kNormalWeight - 1.0) * normal * normal.transpose();
-    Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, dof);
+    Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian = refine_jacobian_;
+    jacobian.resize(3, dof);  // buffers reused across evaluations: no allocation per step
+    refine_probe_ = q;
     for (std::size_t it = 0;; ++it) {
       const Eigen::Vector3d error = target - contact_of(i, q);
       const double off_surface = std::abs(normal.dot(error));
@@ -691,17 +693,21 @@ class GraspEvaluator {
         return true;
       if (it == settings_.fingertip_iterations) return false;
       for (Eigen::Index k = 0; k < dof; ++k) {
-        Joints plus = q, minus = q;
-        plus(k) += kStep;
-        minus(k) -= kStep;
-        jacobian.col(k) = weight * (contact_of(i, plus) - contact_of(i, minus)) / (2.0 * kStep);
+        refine_probe_(k) = q(k) + kStep;
+        const Eigen::Vector3d plus = contact_of(i, refine_probe_);
+        refine_probe_(k) = q(k) - kStep;
+        const Eigen::Vector3d minus = contact_of(i, refine_probe_);
+        refine_probe_(k) = q(k);
+        jacobian.col(k) = weight * (plus - minus) / (2.0 * kStep);
       }
       const Eigen::Matrix3d jjt =
           jacobian * jacobian.transpose() + kDamping * kDamping * Eigen::Matrix3d::Identity();
-      Eigen::VectorXd step = jacobian.transpose() * jjt.ldlt().solve(weight * error);
+      Eigen::VectorXd& step = refine_step_;
+      step.noalias() = jacobian.transpose() * jjt.ldlt().solve(weight * error);
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > kMaxJointStep) step *= kMaxJointStep / largest;
       for (Eigen::Index k = 0; k < dof; ++k) q(k) = std::clamp(q(k) + step(k), lo(k), hi(k));
+      refine_probe_ = q;
     }
   }
 
@@ -726,10 +732,13 @@ class GraspEvaluator {
   std::vector<Wrench> wrenches_, shrunk_, normal_wrenches_;
   std::vector<std::vector<std::uint32_t>> candidates_;
   std::vector<Joints> joints_;
-  std::vector<Eigen::Isometry3d> base_T_object_;   // per finger, at the evaluated hand pose
-  std::vector<bool> off_target_;                   // contact finger whose refinement missed
-  std::vector<Eigen::Vector3d> missed_tip_;        // where its fingertip ended (object frame)
-  std::vector<Eigen::Vector3d> touch_;             // refined fingertip of a contact finger
+  std::vector<Eigen::Isometry3d> base_T_object_;  // per finger, at the evaluated hand pose
+  std::vector<bool> off_target_;                  // contact finger whose refinement missed
+  std::vector<Eigen::Vector3d> missed_tip_;       // where its fingertip ended (object frame)
+  std::vector<Eigen::Vector3d> touch_;            // refined fingertip of a contact finger
+  Joints refine_probe_;                           // refine_fingertip's buffers
+  Eigen::Matrix<double, 3, Eigen::Dynamic> refine_jacobian_;
+  Eigen::VectorXd refine_step_;
   std::vector<std::vector<std::uint32_t>> tried_;  // per active finger: points that missed
   std::vector<std::size_t> slot_of_, posture_;
   std::vector<FingerShape> shapes_;

@@ -88,4 +88,12 @@ struct MeshFileSettings {
   return out;
 }
 
+/// load_mesh_file with only the scale set: the signature of a scene file's mesh loader
+/// (SceneMeshLoader of io/yaml/scene_yaml.hpp), e.g. `load_scene_file(path,
+/// load_scaled_mesh_file)`.
+[[nodiscard]] inline MeshFile load_scaled_mesh_file(const std::filesystem::path& path,
+                                                    double scale) {
+  return load_mesh_file(path, {.scale = scale});
+}
+
 }  // namespace igmp
